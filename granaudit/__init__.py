@@ -1,0 +1,1 @@
+"""granaudit command line: thin presentation over theory, numerics, verification, report."""

@@ -1,0 +1,49 @@
+"""The ``granaudit`` command: one module per subcommand, dispatched from here.
+
+Each subcommand module ``granaudit/<name>.py`` has ``add_arguments(parser)`` and
+``run(args) -> int``.  Exit codes (design.md): 0 success, 1 a check that ran failed,
+2 bad input (one line on stderr, never a traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+SUBCOMMANDS = {
+    "audit": "every claim of the paper with its computed verdict",
+    "simulate": "one scene of the discrete chain [HJK eq. 1]",
+    "spectrum": "discrete against continuum normal modes [HJK eqs. 3, 5]",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with the contract's one-line error and exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="granaudit", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for name, help_text in SUBCOMMANDS.items():
+        module = importlib.import_module(f"granaudit.{name.replace('-', '_')}")
+        cmd = sub.add_parser(name, help=help_text, description=help_text)
+        cmd.add_argument("--json", action="store_true", help="print one JSON document")
+        module.add_arguments(cmd)
+        cmd.set_defaults(_run=module.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args._run(args)
+    except (ValueError, TypeError) as exc:
+        print(f"granaudit {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"granaudit {args.command}: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,1 @@
+"""numpy/scipy/mpmath/numba: the discrete chain of [HJK eq. 1] and the exact solutions."""

@@ -1,0 +1,101 @@
+"""What a run is asked for: the paper's chain, its impulse and what to record.
+
+Indexing, used the same way everywhere in granaudit (theory and numerics):
+
+* grains ``n = 1 .. N`` counted from the top; grain 1 is the free top grain that
+  receives the impulse ``v_i``, grain N rests on a fixed wall;
+* contact ``n`` lies *below* grain ``n``: between grains n and n+1, and for n = N
+  between grain N and the wall.  It carries the weight of grains 1..n, so its static
+  load is ``n m g`` and its static overlap is ``delta_n = (n m g / eta)^(1/p)``
+  [HJK eq. 19, "mgn = eta delta_n^p"];
+* arrays are 0-based: grain n is index ``n - 1``, contact n is index ``n - 1``.
+
+This is the paper's contact numbering of the text after [HJK eq. 1]
+("delta_n = Delta0 - (z_{n+1} - z_n)").  [HJK eq. 3] instead attaches mu_n to the
+bond *above* grain n; theory/ states and checks that shift.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+
+def _finite_positive(name: str, value: float) -> None:
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+
+
+@dataclass(frozen=True)
+class Scene:
+    """One chain run in the paper's program units (g = 1, m = 1, diameter 100, b = 5657).
+
+    ``eta = (1 + p) b`` as in the text before [HJK eq. 19]; ``record`` are grain numbers
+    (1-based, see the module docstring); ``snapshots`` are times.  ``None`` leaves the
+    choice to the Plan.  ``dt = None`` lets the plan choose the step.
+    """
+
+    p: float = 1.5
+    b: float = 5657.0
+    m: float = 1.0
+    g: float = 1.0
+    diameter: float = 100.0
+    N: int = 2000
+    v_i: float = 0.1
+    record: tuple[int, ...] | None = None
+    snapshots: tuple[float, ...] | None = None
+    integrator: str = "verlet"
+    dt: float | None = None
+    t_end: float | None = None
+    bottom: str = field(default="wall")
+
+    def __post_init__(self) -> None:
+        for name in ("p", "b", "m", "g", "diameter"):
+            _finite_positive(name, getattr(self, name))
+        if not isinstance(self.N, int) or isinstance(self.N, bool) or self.N < 2:
+            raise ValueError(f"N must be an integer >= 2, got {self.N!r}")
+        if not isinstance(self.v_i, (int, float)) or not math.isfinite(self.v_i):
+            raise ValueError(f"v_i must be a finite number, got {self.v_i!r}")
+        if self.dt is not None:
+            _finite_positive("dt", self.dt)
+        if self.t_end is not None:
+            _finite_positive("t_end", self.t_end)
+        if self.bottom != "wall":
+            raise ValueError(f"bottom must be 'wall' (the last grain rests on a fixed wall), "
+                             f"got {self.bottom!r}")
+        self._check_record()
+        self._check_snapshots()
+        from numerics.integrators import INTEGRATORS
+
+        if self.integrator not in INTEGRATORS:
+            raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, "
+                             f"got {self.integrator!r}")
+
+    def _check_record(self) -> None:
+        if self.record is None:
+            return
+        grains = tuple(self.record)
+        if not grains:
+            raise ValueError("record must name at least one grain")
+        for n in grains:
+            if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= self.N:
+                raise ValueError(f"record grains must be integers in 1..N={self.N}, got {n!r}")
+        if list(grains) != sorted(set(grains)):
+            raise ValueError("record grains must be strictly increasing, without repeats")
+        object.__setattr__(self, "record", grains)
+
+    def _check_snapshots(self) -> None:
+        if self.snapshots is None:
+            return
+        times = tuple(float(t) for t in self.snapshots)
+        for t in times:
+            if not math.isfinite(t) or t < 0:
+                raise ValueError(f"snapshot times must be finite and >= 0, got {t!r}")
+        object.__setattr__(self, "snapshots", times)
+
+    @property
+    def eta(self) -> float:
+        """Elastic constant of [HJK eq. 1], eta = (1 + p) b (text before [HJK eq. 19])."""
+        return (1.0 + self.p) * self.b

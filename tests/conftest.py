@@ -1,0 +1,17 @@
+"""Test configuration: hypothesis profiles (design.md).
+
+``ci`` is derandomized so CI is reproducible; ``thorough`` is for local hunting.
+The profile comes from HYPOTHESIS_PROFILE, else ``ci`` when CI is set, else ``default``.
+"""
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+settings.register_profile(
+    "ci", derandomize=True, max_examples=25, deadline=None, print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.register_profile("default", max_examples=25, deadline=None)
+settings.register_profile("thorough", max_examples=500, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "default"))

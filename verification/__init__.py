@@ -1,0 +1,1 @@
+"""Joins theory and numerics: observables, fits, sweeps, verdicts, precision studies."""
