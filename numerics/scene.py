@@ -50,6 +50,7 @@ class Scene:
     dt: float | None = None
     t_end: float | None = None
     bottom: str = field(default="wall")
+    window: bool = True  # integrate only the grains the front has reached (exact)
 
     def __post_init__(self) -> None:
         for name in ("p", "b", "m", "g", "diameter"):

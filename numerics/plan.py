@@ -1,0 +1,145 @@
+"""The plan: the smallest run that answers a scene, and why (design.md, "Model only what
+a scene needs").
+
+Time scales come from the linearized chain [HJK eq. 3] with the stiffness of contact n,
+mu_n = p eta^(1/p) (n m g)^(1-1/p): the front reaches grain n at
+t_front(n) = integral_0^n dn' / sqrt(mu(n')/m) (a planning estimate, not a claim under
+audit), and the fastest mode is omega_max = 2 sqrt(mu_max/m).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from numerics.chain import ContactLaw, contact_stiffness, relative_potential
+from numerics.integrators import INTEGRATORS
+from numerics.scene import Scene
+
+PASS_FACTOR = 0.6  # the leading pulse has passed grain n by (1 + PASS_FACTOR) t_front(n)
+SAMPLES_PER_FAST_PERIOD = 25  # recording resolution, per period 2 pi/omega_max
+RECORD_PER_DECADE = 16  # default recorded grains: geometric in depth
+ENERGY_EVERY = 8  # energy every 8th sample: ~3 checks per fastest period, ~3% of the cost
+SNAPSHOTS = 5  # default snapshots, evenly spaced up to the deepest front time
+DOP853_RTOL = 1e-12
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What will be integrated: step, end time, samples, recorded grains, window."""
+
+    integrator: str
+    dt: float
+    steps: int
+    sample_every: int
+    samples: int  # recorded rows after t = 0
+    energy_every: int  # energy at every energy_every-th recorded row
+    t_end: float
+    record: tuple[int, ...]  # grain numbers 1..N
+    snapshot_rows: tuple[int, ...]
+    window: bool
+    omega_max: float
+    t_front_deepest: float
+    rtol: float | None
+    reasons: tuple[str, ...]
+
+    @property
+    def sample_dt(self) -> float:
+        return self.dt * self.sample_every
+
+    @property
+    def energy_dt(self) -> float:
+        return self.sample_dt * self.energy_every
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["sample_dt"] = self.sample_dt
+        d["energy_dt"] = self.energy_dt
+        return d
+
+
+def front_time(scene: Scene, n: float) -> float:
+    """t_front(n) = integral_0^n dn'/c(n'), c(n) = sqrt(mu(n)/m), mu(n) = C n^(1-1/p)."""
+    c_coef = scene.p * scene.eta ** (1 / scene.p) * (scene.m * scene.g) ** (1 - 1 / scene.p)
+    expo = (1 + 1 / scene.p) / 2
+    return math.sqrt(scene.m / c_coef) * n ** expo / expo
+
+
+def top_compression(scene: Scene, law: ContactLaw) -> float:
+    """Relative compression r of contact 1 if all of m v_i^2/2 went into it (bisection)."""
+    target = 0.5 * scene.v_i ** 2 / (law.load[0] * law.delta0[0])
+    lo, hi = 0.0, 1.0
+    while float(relative_potential(np.array(hi), law)) < target:
+        hi *= 2.0
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        if float(relative_potential(np.array(mid), law)) < target:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+def omega_max(scene: Scene, law: ContactLaw) -> float:
+    """2 sqrt(mu_max/m): the static stiffest contact, or the top one under the impulse."""
+    mu = float(contact_stiffness(scene).max())
+    r = top_compression(scene, law)
+    mu_top = scene.p * scene.eta * (law.delta0[0] * (1 + r)) ** (scene.p - 1)
+    return 2.0 * math.sqrt(max(mu, mu_top) / scene.m)
+
+
+def default_record(N: int) -> tuple[int, ...]:
+    """Grains 1..N geometrically spaced, RECORD_PER_DECADE per decade, always N."""
+    count = int(math.ceil(RECORD_PER_DECADE * math.log10(N))) + 1
+    grains = np.unique(np.round(np.geomspace(1, N, count)).astype(int))
+    return tuple(int(n) for n in grains)
+
+
+def make_plan(scene: Scene) -> Plan:
+    """Choose dt, end time, sampling, recorded grains and window for ``scene``."""
+    law = ContactLaw.of(scene)
+    scheme = INTEGRATORS[scene.integrator]
+    record = scene.record or default_record(scene.N)
+    w_max = omega_max(scene, law)
+    reasons = []
+    if scene.dt is not None:
+        dt = scene.dt
+        reasons.append(f"dt = {dt:g} as asked")
+    else:
+        dt = scheme.dt_factor / w_max
+        reasons.append(f"dt = {scheme.dt_factor:g}/omega_max, omega_max = 2 sqrt(mu_max/m) = "
+                       f"{w_max:.4g} ({scheme.name} default)")
+    if scene.dt is not None and dt * w_max >= 2.0 and scheme.family != "dop853":
+        reasons.append(f"warning: dt omega_max = {dt * w_max:.3g} >= 2, beyond the linear "
+                       "stability limit of explicit schemes")
+    t_front = front_time(scene, record[-1])
+    if scene.t_end is not None:
+        t_end = scene.t_end
+        reasons.append(f"t_end = {t_end:g} as asked")
+    else:
+        t_end = (1 + PASS_FACTOR) * t_front
+        reasons.append(f"t_end = {1 + PASS_FACTOR:g} t_front(grain {record[-1]}) = {t_end:.4g}: "
+                       "the leading pulse has passed the deepest recorded grain")
+    every = max(1, int(round(2 * math.pi / w_max / SAMPLES_PER_FAST_PERIOD / dt)))
+    samples = max(1, int(math.ceil(t_end / (dt * every))))
+    steps = samples * every
+    reasons.append(f"{steps} steps, a sample every {every} steps "
+                   f"({SAMPLES_PER_FAST_PERIOD} per fastest period)")
+    snaps = scene.snapshots
+    if snaps is None:
+        front_n = front_time(scene, scene.N)
+        snaps = tuple(min(front_n, t_end) * k / SNAPSHOTS for k in range(1, SNAPSHOTS + 1))
+    rows = tuple(sorted({min(samples, int(round(t / (dt * every)))) for t in snaps}))
+    window = scene.window and scheme.family != "dop853"
+    reasons.append("active window: only grains the front has reached are integrated"
+                   if window else "all grains integrated at every step")
+    return Plan(
+        integrator=scheme.name, dt=dt, steps=steps, sample_every=every, samples=samples,
+        energy_every=ENERGY_EVERY,
+        t_end=steps * dt, record=tuple(record), snapshot_rows=rows, window=window,
+        omega_max=w_max, t_front_deepest=t_front,
+        rtol=DOP853_RTOL if scheme.family == "dop853" and scene.dt is None else None,
+        reasons=tuple(reasons),
+    )
