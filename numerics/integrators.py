@@ -49,11 +49,11 @@ INTEGRATORS: dict[str, Integrator] = {
         drift=(_XI, _CHI, 1 - 2 * (_CHI + _XI), _CHI, _XI),
         kick=((1 - 2 * _LAMBDA) / 2, _LAMBDA, _LAMBDA, (1 - 2 * _LAMBDA) / 2)),
     "gear": Integrator(
-        "gear", "gear", 3, 1,
+        "gear", "gear", 4, 1,
         "Gear predictor-corrector with 4 values (position to third derivative), the "
         "'third-order' Gear of the paper; coefficients for second-order equations "
         "1/6, 5/6, 1, 1/3 from Allen & Tildesley, Computer Simulation of Liquids (1987), "
-        "sect. 3.2.2 and app. E",
+        "sect. 3.2.2 and app. E; positions converge at order 4 on smooth problems",
         dt_factor=0.02, corrector=(1 / 6, 5 / 6, 1.0, 1 / 3)),
     "dop853": Integrator(
         "dop853", "dop853", 8, 12,

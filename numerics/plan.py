@@ -123,8 +123,11 @@ def make_plan(scene: Scene) -> Plan:
         reasons.append(f"t_end = {1 + PASS_FACTOR:g} t_front(grain {record[-1]}) = {t_end:.4g}: "
                        "the leading pulse has passed the deepest recorded grain")
     every = max(1, int(round(2 * math.pi / w_max / SAMPLES_PER_FAST_PERIOD / dt)))
-    samples = max(1, int(math.ceil(t_end / (dt * every))))
+    samples = max(1, int(math.ceil(t_end / (dt * every) - 1e-9)))
     steps = samples * every
+    if scene.t_end is not None:  # end exactly at the asked time: shrink dt by < 1 sample
+        dt = t_end / steps
+        reasons.append(f"dt adjusted to {dt:.6g} so that {steps} steps end at t_end exactly")
     reasons.append(f"{steps} steps, a sample every {every} steps "
                    f"({SAMPLES_PER_FAST_PERIOD} per fastest period)")
     snaps = scene.snapshots

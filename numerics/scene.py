@@ -93,7 +93,7 @@ class Scene:
         times = tuple(float(t) for t in self.snapshots)
         for t in times:
             if not math.isfinite(t) or t < 0:
-                raise ValueError(f"snapshot times must be finite and >= 0, got {t!r}")
+                raise ValueError(f"snapshots must be finite times >= 0, got {t!r}")
         object.__setattr__(self, "snapshots", times)
 
     @property

@@ -153,14 +153,33 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
     return solver.nfev * n
 
 
+def _warm_up() -> None:
+    """Load or compile every kernel on a 2-grain chain, so wall_s times the run alone."""
+    if not _WARM:
+        for name in ("verlet", "gear"):
+            tiny = Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=())
+            _compiled(INTEGRATORS[name], make_plan(tiny), ContactLaw.of(tiny), 0.0,
+                      _buffers(make_plan(tiny)), None)
+        _WARM.append(True)
+
+
+_WARM: list[bool] = []
+
+
+def _buffers(plan: Plan) -> dict:
+    rows, cols = plan.samples + 1, len(plan.record)
+    return dict(u=np.zeros((rows, cols)), v=np.zeros((rows, cols)), a=np.zeros((rows, cols)),
+                energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
+
+
 def simulate(scene: Scene, progress: Progress | None = None) -> Trajectory:
     """Integrate [HJK eq. 1] for ``scene`` by its plan; the result is bit-reproducible."""
+    _warm_up()
     plan = make_plan(scene)
     law = ContactLaw.of(scene)
     scheme = INTEGRATORS[plan.integrator]
-    rows, cols = plan.samples + 1, len(plan.record)
-    out = dict(u=np.zeros((rows, cols)), v=np.zeros((rows, cols)), a=np.zeros((rows, cols)),
-               energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
+    out = _buffers(plan)
+    rows = plan.samples + 1
     start = time.perf_counter()
     if scheme.family == "dop853":
         work = _dop853(plan, law, scene.v_i, out, progress)
