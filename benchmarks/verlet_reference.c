@@ -1,6 +1,7 @@
 /* The speed yardstick of issue 2: a tight velocity-Verlet loop over all N grains of the
  * vertical chain [HJK eq. 1], absolute overlaps, F = eta delta sqrt(delta) (p = 3/2) or
- * pow(delta, p).  Usage: verlet_reference N steps dt p ; prints ns per contact per step. */
+ * pow(delta, p).  Usage: verlet_reference N steps dt p ; prints ns per contact per step
+ * and a checksum (so the loop cannot be optimized away). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +21,7 @@ int main(int argc, char **argv) {
     for (int k = 1; k < n; k++) z[k] = z[k - 1] + 100.0 - d0[k - 1];
     double wall = z[n - 1] + 100.0 - d0[n - 1];
     v[0] = 0.1;
+    struct timespec t0, t1;
     for (int step = 0; step <= steps; step++) {
         for (int k = 0; k < n; k++) {
             double next = (k + 1 < n) ? z[k + 1] : wall;
@@ -34,13 +36,10 @@ int main(int argc, char **argv) {
         }
         if (step == steps) break;
         for (int i = 0; i < n; i++) z[i] += dt * v[i] + 0.5 * dt * dt * a[i];
-        if (step == 0) {  /* start the clock after the first force evaluation */
-            struct timespec t0; clock_gettime(CLOCK_MONOTONIC, &t0);
-            f[0] = 0.0; z[n] = t0.tv_sec * 1e9 + t0.tv_nsec;
-        }
+        if (step == 0) clock_gettime(CLOCK_MONOTONIC, &t0);  /* after the first forces */
     }
-    struct timespec t1; clock_gettime(CLOCK_MONOTONIC, &t1);
-    double ns = (t1.tv_sec * 1e9 + t1.tv_nsec - z[n]) / ((double)steps * n);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double ns = ((t1.tv_sec - t0.tv_sec) * 1e9 + (t1.tv_nsec - t0.tv_nsec)) / ((double)steps * n);
     printf("%.4f %.17g\n", ns, z[n / 2] + v[n / 2]);
     return 0;
 }
