@@ -32,7 +32,7 @@ from numerics.scene import Scene
 
 WALL_OFFSET = 0.5  # H = N + 1/2: the depth of the fixed fictitious grain N + 1
 LADDER = (50, 100, 200, 400, 800, 1600, 3200)  # chain lengths of the 1/N convergence fit
-POLISH_BELOW = 0.05  # polish eigenvalues below this fraction of |K| (see _polish)
+POLISH_BELOW = 0.05  # polish eigenvalues below this fraction of |K| (see polish_eigenvalues)
 BISECTION_STEPS = 45  # halvings of the polishing bracket: 1e-6 * 2^-45 < 1e-19
 
 
@@ -83,7 +83,7 @@ def wall_mismatch(lam, mu: np.ndarray, m: float) -> np.ndarray:
     return _wall_mismatch(lam, np.ascontiguousarray(mu, dtype=float), float(m))
 
 
-def _polish(lam: np.ndarray, mu: np.ndarray, m: float, norm: float) -> np.ndarray:
+def polish_eigenvalues(lam: np.ndarray, mu: np.ndarray, m: float, norm: float) -> np.ndarray:
     """Bisect wall_mismatch around eigh's low eigenvalues (where no sign change: eigh's value)."""
     n = len(lam)
     gaps = np.diff(lam)
@@ -123,7 +123,7 @@ def discrete_modes(scene: Scene, modes: int, polish: bool = True) -> Modes:
     norm = float(np.max(np.abs(diag)) + 2 * np.max(np.abs(off), initial=0.0))
     acc = eps * norm / lam / 2  # omega's relative error is half lam's
     if polish:
-        polished = _polish(lam, contact_stiffness(scene), scene.m, norm)
+        polished = polish_eigenvalues(lam, contact_stiffness(scene), scene.m, norm)
         acc = np.where(polished != lam, scene.N * eps, acc)
         lam = polished
     vec = vec * np.sign(vec[0])
