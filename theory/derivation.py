@@ -1,0 +1,117 @@
+"""A derivation as a list of steps, each applying a named rule to named inputs.
+
+Physics Derivation Graph style: the rule names are the vocabulary of the audit (substitute,
+expand to first order, continuum limit, match to Bessel's equation, ...).  ``vanishes`` is the
+one place where "is this residual zero?" is decided, symbolically first, then at many numeric
+points when sympy cannot decide.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+RULES = (
+    "definition", "substitute", "differentiate", "expand to first order", "equilibrium",
+    "continuum limit", "separate variables", "match to Bessel's equation",
+    "asymptotic expansion", "constant phase", "power counting", "solve a linear system",
+    "dimensional analysis", "unit conversion", "limit", "compare", "integrate",
+    "dispersion relation", "statistics",
+)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One application of a named rule: inputs (names) -> output (a sympy object or a number)."""
+
+    rule: str
+    inputs: tuple[str, ...]
+    output: object
+    note: str = ""
+
+    def __post_init__(self) -> None:
+        if self.rule not in RULES:
+            raise ValueError(f"unknown rule {self.rule!r}")
+
+
+@dataclass
+class Derivation:
+    """A named chain of steps; ``result`` is the output of the last step."""
+
+    name: str
+    steps: list[Step] = field(default_factory=list)
+
+    def add(self, rule: str, inputs, output, note: str = ""):
+        self.steps.append(Step(rule, tuple(inputs), output, note))
+        return output
+
+    @property
+    def result(self):
+        return self.steps[-1].output if self.steps else None
+
+    @property
+    def rules(self) -> list[str]:
+        return [s.rule for s in self.steps]
+
+
+def tidy(expr: sp.Expr) -> sp.Expr:
+    """Cheap normal form for positive symbols: split, denest and merge powers."""
+    expr = sp.expand_power_base(sp.sympify(expr), force=True)
+    return sp.powsimp(sp.powdenest(expr, force=True), force=True)
+
+
+def simplify_positive(expr: sp.Expr) -> sp.Expr:
+    """Simplify for positive symbols: split and merge powers, then simplify."""
+    expr = sp.expand_power_base(sp.sympify(expr), force=True)
+    expr = sp.powsimp(sp.powdenest(expr, force=True), force=True)
+    if expr.is_number or not expr.free_symbols:
+        return sp.nsimplify(expr) if expr.is_Float else sp.simplify(expr)
+    quick = sp.factor_terms(sp.expand(expr))
+    if quick == 0 or quick.is_Symbol or quick.is_Number:
+        return quick
+    return sp.simplify(expr)
+
+
+def _random_point(symbols, rng: random.Random) -> dict:
+    point = {}
+    for s in symbols:
+        if s.is_integer:
+            point[s] = rng.randint(2, 40)
+        else:
+            point[s] = sp.Rational(rng.randint(11, 97), rng.randint(7, 31))
+    return point
+
+
+def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, str]:
+    """Whether ``expr`` is identically zero; returns (answer, how it was decided).
+
+    Symbolic simplification first; if undecided, ``samples`` random rational points of all free
+    symbols (p in (11/31, 97/7), integers in 2..40) evaluated to 30 digits.
+    """
+    expr = sp.sympify(expr)
+    if expr == 0:
+        return True, "symbolically zero"
+    simplified = simplify_positive(expr)
+    if simplified == 0:
+        return True, "symbolically zero"
+    free = sorted(simplified.free_symbols, key=str)
+    if not free:
+        value = complex(sp.N(simplified, 30))
+        return abs(value) < 1e-25, f"constant {sp.N(simplified, 6)}"
+    rng = random.Random(seed)
+    worst = 0.0
+    for _ in range(samples):
+        value = complex(sp.N(simplified.subs(_random_point(free, rng)), 30))
+        worst = max(worst, abs(value))
+    # 30-digit evaluation: a true zero leaves round-off below 1e-20
+    if worst < 1e-20:
+        return True, f"zero at {samples} random numeric points (|residual| < 1e-20)"
+    return False, f"nonzero (max |residual| = {worst:.3g} at {samples} random points)"
+
+
+def exponent_of(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:
+    """The power-law exponent ``var d/dvar log|expr|`` of a power law in ``var``."""
+    expr = sp.sympify(expr)
+    return simplify_positive(sp.expand_log(sp.log(sp.Abs(expr)).diff(var) * var, force=True))

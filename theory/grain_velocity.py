@@ -1,0 +1,84 @@
+"""Depth exponents of grain velocity and frequency [HJK eqs. 12-18], by power counting.
+
+The paper sets ``omega ~ h^alpha``, ``v ~ h^beta``, ``psi ~ h^(a_psi) exp(i k h - i omega t)``
+[HJK eqs. 13-14], balances ``dv/dt = d/dh[mu dpsi/dh]`` [HJK eq. 12] and ``omega ~ v/psi``, and
+solves the two linear relations for (alpha, beta) [HJK eqs. 15-16].  ``balance_terms`` redoes
+the power counting of [HJK eq. 12] term by term, for a wavenumber ``k ~ h^s``.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from theory import model as M
+from theory.derivation import Derivation, exponent_of, simplify_positive
+
+S = sp.Symbol("s", real=True)  # exponent of k(h)
+
+
+def balance_terms(a_psi: sp.Expr, mu_exp: sp.Expr) -> dict[str, sp.Expr]:
+    """Depth exponents of the terms of ``d/dh[h^mu_exp d/dh (h^a_psi e^(i kappa h^(s+1)))]``.
+
+    Each term is written relative to the common phase factor; the names say which factors the
+    two h-derivatives produced: "k k" (both on the phase), "k/h" (one on the phase, one on a power
+    of h), "1/h^2" (none on the phase).
+    """
+    kappa = sp.Symbol("kappa", positive=True)
+    h = M.h
+    phase = sp.exp(sp.I * kappa * h ** (S + 1))
+    psi = h**a_psi * phase
+    expr = sp.expand(sp.diff(h**mu_exp * sp.diff(psi, h), h) / phase)
+    out: dict[str, sp.Expr] = {}
+    for term in sp.Add.make_args(expr):
+        power_of_kappa = sp.degree(term, kappa)
+        name = {2: "k k", 1: "k/h", 0: "1/h^2"}[int(power_of_kappa)]
+        out[name] = simplify_positive(exponent_of(term.subs(kappa, 1), h))
+    return out
+
+
+def relation_from_balance(term_exponent: sp.Expr) -> sp.Expr:
+    """``beta`` from ``h^(alpha+beta) ~ h^term`` (LHS: ``dv/dt ~ omega v``; term includes a_psi)."""
+    return sp.solve(sp.Eq(M.alpha + M.beta, term_exponent), M.beta)[0]
+
+
+def wavenumber_exponent(k_def: sp.Expr, vph_exp: sp.Expr) -> sp.Expr:
+    """Exponent s of ``k(h)`` from a definition in v_ph and omega (``omega ~ h^alpha``)."""
+    hk = k_def.subs({M.v_ph: M.h**vph_exp, M.omega: M.h**M.alpha})
+    return simplify_positive(exponent_of(hk, M.h))
+
+
+def power_counting(a_psi, mu_exp, vph_exp, k_def) -> Derivation:
+    """The relations for beta that [HJK eq. 12] gives, one per term of its right side."""
+    d = Derivation("power counting of eq. 12")
+    s_val = d.add("substitute", ["text:wavenumber", "eq11", "eq16"],
+                  wavenumber_exponent(k_def, vph_exp))
+    terms = balance_terms(a_psi, mu_exp)
+    terms = {name: simplify_positive(e.subs(S, s_val)) for name, e in terms.items()}
+    d.add("power counting", ["eq12", "eq13", "eq14"], terms)
+    d.relations = {name: sp.expand(relation_from_balance(e)) for name, e in terms.items()}
+    d.s = s_val
+    d.terms = terms
+    return d
+
+
+def frequency_relation(a_psi: sp.Expr) -> sp.Expr:
+    """``alpha`` from ``omega ~ v / psi``: alpha = beta - a_psi."""
+    return sp.expand(M.beta - a_psi)
+
+
+def solve_exponents(beta_rel: sp.Expr, alpha_rel: sp.Expr) -> Derivation:
+    """Solve ``beta = beta_rel(alpha)``, ``alpha = alpha_rel(beta)`` [HJK eqs. 15-16]."""
+    d = Derivation("exponents of v and omega")
+    system = [sp.Eq(M.beta, beta_rel), sp.Eq(M.alpha, alpha_rel)]
+    sol = sp.solve(system, [M.alpha, M.beta], dict=True)
+    d.add("solve a linear system", ["text:beta-relation", "text:alpha-relation"], sol)
+    d.solution = sol[0] if len(sol) == 1 and len(sol[0]) == 2 else None
+    matrix, _ = sp.linear_eq_to_matrix([e.lhs - e.rhs for e in system], [M.alpha, M.beta])
+    d.rank = matrix.rank()
+    return d
+
+
+def period_and_wavelength(a_psi, beta_val, alpha_val, vph_exp) -> dict[str, sp.Expr]:
+    """``T = A/v``, ``1/omega`` and ``lambda = T v_ph`` exponents [HJK eqs. 17-18]."""
+    return {"T=A/v": sp.expand(a_psi - beta_val), "T=1/omega": sp.expand(-alpha_val),
+            "lambda": sp.expand(-alpha_val + vph_exp)}
