@@ -74,13 +74,56 @@ def check(values, h: np.ndarray, p: float, idx, cap: int) -> int:
     return worst
 
 
+def by_argument(nu: float, repeat: int) -> list[dict]:
+    """Cost (us per call) and certified digits of each registry evaluator, per decade of x.
+
+    The registry's Arb rows include converting the ball's midpoint to an mpmath mpc (~60 us);
+    the certified row times the Arb evaluation alone.
+    """
+    from numerics.hankel_accuracy import evaluators, reference
+    from numerics.hankel_arb import hankel1_certified
+
+    regs = dict(evaluators())
+    rows = []
+    for x in [10.0**k for k in range(-10, 16, 5)]:
+        mid, rad = reference(nu, x)
+        entries = [(e.name, e.nominal_digits, lambda e=e, x=x: e.value(nu, x))
+                   for e in regs.values()]
+        entries.append(("arb certified 30 digits (no conversion)", 30,
+                        lambda x=x: hankel1_certified(nu, x, 30)))
+        for name, cap, fn in entries:
+            sec, val = timed(fn, repeat)
+            if hasattr(val, "value"):
+                val = _mpc60(val.value)
+            rows.append({"x": x, "evaluator": name, "us_per_call": 1e6 * sec,
+                         "correct_digits": correct_digits(val, mid, rad, cap)})
+    return rows
+
+
+def _mpc60(z):
+    with mp.workdps(60):
+        return _mpc(z)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--p", type=float, default=1.5)
     ap.add_argument("--points", type=int, default=4000)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--by-x", action="store_true", help="per-call cost and digits per decade")
     args = ap.parse_args()
+    if args.by_x:
+        nu = 1 / (1 + args.p)
+        rows = by_argument(nu, args.repeat)
+        if args.json:
+            print(json.dumps({"p": args.p, "nu": nu, "rows": rows}, indent=2))
+            return
+        print(f"nu = 1/(1+p) = {nu:.6g}; us per call (best of {args.repeat}); certified digits")
+        for r in rows:
+            print(f"x = {r['x']:8.0e}  {r['evaluator']:38s} {r['us_per_call']:10.1f} us "
+                  f"{r['correct_digits']:4d}")
+        return
     p, n = args.p, args.points
     grids = {"h=1..N": np.arange(1, n + 1, dtype=float),
              "h=logspace(-10,12)": np.logspace(-10, 12, n)}

@@ -164,3 +164,18 @@ def test_asymptotic_error_order(terms, p):
 def test_asymptotic_exact_at_p1():
     # nu = 1/2: the expansion terminates, [HJK eq. 8] is exact
     assert asymptotic_relative_error("0.01", 1, 1.0, 1) < 1e-38  # 40 dps rounding
+
+
+@pytest.mark.parametrize("p", [1.5, 6.0])
+def test_top_limit(p):
+    # h -> 0: h^xi (theta h^gamma)^-nu = theta^-nu, so u -> -(i/pi) Gamma(nu) (2/theta)^nu
+    # (DLMF 10.7.7); the deviation is O(x^(2 nu)) = O(h^(2 nu gamma)) = O(h^(1/p)) (DLMF 10.8.1)
+    hs = [mp.mpf(10) ** -k for k in (20, 30, 40, 50)]
+    with mp.workdps(60):
+        nu = 1 / (1 + mp.mpf(p))
+        theta = 1 / ((1 + 1 / mp.mpf(p)) / 2)
+        limit = -1j / mp.pi * mp.gamma(nu) * (2 / theta) ** nu
+        devs = [abs(u_zeta(h, 1, p, dps=60) - limit) / abs(limit) for h in hs]
+        slope = float(np.polyfit([float(mp.log(h)) for h in hs],
+                                 [float(mp.log(d)) for d in devs], 1)[0])
+    assert abs(slope - 1 / p) < 1e-3  # a clean power over 30 decades of h

@@ -176,3 +176,23 @@ def test_cli_bad_input(argv, capsys):
     assert rc == 2
     err = capsys.readouterr().err.strip()
     assert err and "\n" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("k", [1, 3])
+def test_standing_mode_is_the_hankel_mode(k):
+    # h^xi J_{-nu}(theta h^gamma) = Re(e^{i nu pi} u_zeta(h)) for real arguments
+    # (DLMF 10.4.6 with H^(2) = conj H^(1), 10.11.9): the wall's standing wave is built from
+    # the travelling normal mode of [HJK eq. 7] at zeta = gamma j_{-nu,k} / H^gamma
+    from numerics.hankel import u_zeta
+
+    s = Scene(p=1.5, N=200)
+    c = continuum_modes(s, k)
+    p, H = s.p, s.N + 0.5
+    gamma, nu = (1 + 1 / p) / 2, 1 / (1 + p)
+    with mp.workdps(30):
+        zeta = gamma * bessel_zeros(-nu, k)[k - 1] / mp.mpf(H) ** gamma
+        grains = [1, 7, 60, 200]
+        ref = [mp.re(mp.expjpi(mp.mpf(nu)) * u_zeta(n - 0.5, zeta, p, dps=30)) for n in grains]
+    ratio = [float(r / ref[0]) for r in ref]
+    shape = c.shapes[np.array(grains) - 1, k - 1]
+    check_rel(shape / shape[0], ratio, 1e-12, "J_{-nu} shape vs Hankel mode")  # scipy jv
