@@ -18,7 +18,7 @@ from numerics.chain import ContactLaw, contact_stiffness, relative_potential
 from numerics.integrators import INTEGRATORS
 from numerics.scene import Scene
 
-PASS_FACTOR = 0.6  # the leading pulse has passed grain n by (1 + PASS_FACTOR) t_front(n)
+PASS_FACTOR = 0.2  # the leading peak reaches grain n by ~1.01 t_front(n) (measured, p = 1..6)
 SAMPLES_PER_FAST_PERIOD = 25  # recording resolution, per period 2 pi/omega_max
 RECORD_PER_DECADE = 16  # default recorded grains: geometric in depth
 ENERGY_EVERY = 8  # energy every 8th sample: ~3 checks per fastest period, ~3% of the cost

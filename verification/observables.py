@@ -76,3 +76,120 @@ def leading_peaks(traj) -> list[dict]:
         rows.append(dict(grain=int(grain), u_max=sign * pu.value, t_u_max=pu.t,
                          v_max=sign * pv.value, t_v_max=pv.t))
     return rows
+
+
+# ---------------------------------------------------------------------------------------
+# The four observables of the paper's Fig. 2 and text, with their readings.
+#
+# A_max(h), v_max(h): "the leading amplitudes of displacement and velocity signal".
+#   first   - the first maximum after arrival (above),
+#   largest - the largest value before the wall's reflection can arrive.
+# T_max(h): "the elapsed time to reach to maximum amplitude ... which describes the
+#   period".  A duration of the oscillation, so measured from the signal's arrival:
+#   rise_1pct / rise_10pct - from u first exceeding 1% / 10% of A_max to the peak,
+#   v_to_u   - from the velocity peak to the displacement peak (a quarter period).
+#   (The time since the impulse is a travel time, ~h^((1+1/p)/2), not a period: the
+#   text's "describes the period" excludes that reading.)
+# N_lead(h): "the number of particles participating at the leading part of velocity
+#   signal ... which describes the wavelength", from snapshots of v along the chain:
+#   lobe - grains of the leading positive velocity lobe above 1% of the snapshot's peak,
+#   fwhm - grains of that lobe at or above half its peak;
+#   its depth is the grain where the lobe peaks.
+# ---------------------------------------------------------------------------------------
+
+READINGS = {
+    "A_max": ("first", "largest"),
+    "v_max": ("first", "largest"),
+    "T_max": ("rise_1pct", "rise_10pct", "v_to_u"),
+    "N_lead": ("lobe", "fwhm"),
+}
+
+
+@dataclass
+class Observables:
+    """Per observable and reading: depths h (grain numbers) and values, finite only."""
+
+    depth: dict[tuple[str, str], np.ndarray]
+    value: dict[tuple[str, str], np.ndarray]
+
+    def series(self, name: str, reading: str) -> tuple[np.ndarray, np.ndarray]:
+        return self.depth[(name, reading)], self.value[(name, reading)]
+
+
+def crossing_time(t: np.ndarray, x: np.ndarray, level: float, stop: int) -> float:
+    """First time x reaches ``level`` before index ``stop``, linearly interpolated."""
+    above = np.flatnonzero(x[: stop + 1] >= level)
+    if len(above) == 0:
+        return math.nan
+    k = int(above[0])
+    if k == 0:
+        return float(t[0])
+    return float(t[k - 1] + (level - x[k - 1]) / (x[k] - x[k - 1]) * (t[k] - t[k - 1]))
+
+
+def leading_lobe(v: np.ndarray, fraction: float = ARRIVAL_FRACTION) -> tuple[int, int, int]:
+    """(back, peak, front) grain indices of the leading positive lobe of a v snapshot."""
+    top = float(np.max(v))
+    if not top > 0.0:
+        return (-1, -1, -1)
+    front = int(np.flatnonzero(v > fraction * top)[-1])
+    peak = front
+    while peak > 0 and v[peak - 1] >= v[peak]:
+        peak -= 1
+    back = peak
+    while back > 0 and v[back - 1] > 0.0:
+        back -= 1
+    return back, peak, front
+
+
+def _time_readings(traj, sign: float, reflection: np.ndarray) -> dict:
+    t = traj.t
+    out = {key: [] for key in [("A_max", r) for r in READINGS["A_max"]]
+           + [("v_max", r) for r in READINGS["v_max"]] + [("T_max", r) for r in READINGS["T_max"]]}
+    for j in range(len(traj.grains)):
+        u, v, a = sign * traj.u[:, j], sign * traj.v[:, j], sign * traj.a[:, j]
+        before = t <= reflection[j]
+        pu, pv = first_peak(t, u, v), first_peak(t, v, a)
+        out[("A_max", "first")].append(pu.value)
+        out[("v_max", "first")].append(pv.value)
+        out[("A_max", "largest")].append(float(np.max(u[before])) if before.any() else math.nan)
+        out[("v_max", "largest")].append(float(np.max(v[before])) if before.any() else math.nan)
+        stop = int(np.searchsorted(t, pu.t)) if math.isfinite(pu.t) else 0
+        for name, frac in (("rise_1pct", 0.01), ("rise_10pct", 0.1)):
+            out[("T_max", name)].append(pu.t - crossing_time(t, u, frac * pu.value, stop))
+        out[("T_max", "v_to_u")].append(pu.t - pv.t)
+    return out
+
+
+def _lobe_readings(traj, sign: float) -> dict:
+    depth = {("N_lead", r): [] for r in READINGS["N_lead"]}
+    value = {("N_lead", r): [] for r in READINGS["N_lead"]}
+    for snap in traj.snapshot_v:
+        v = sign * snap
+        back, peak, front = leading_lobe(v)
+        if peak <= 0 or back <= 0:  # no lobe, or it still touches the top grain
+            continue
+        half = np.count_nonzero(v[back:front + 1] >= 0.5 * v[peak])
+        for reading, count in (("lobe", front - back + 1), ("fwhm", half)):
+            depth[("N_lead", reading)].append(peak + 1)
+            value[("N_lead", reading)].append(float(count))
+    return depth, value
+
+
+def measure(traj, reflection: np.ndarray) -> Observables:
+    """All observables and readings of one Trajectory.
+
+    ``reflection[j]``: the earliest time the wall's echo can reach recorded grain j.
+    """
+    sign = 1.0 if traj.scene.v_i >= 0 else -1.0
+    grains = np.asarray(traj.grains, dtype=float)
+    depth, value = {}, {}
+    for key, vals in _time_readings(traj, sign, reflection).items():
+        vals = np.asarray(vals, dtype=float)
+        ok = np.isfinite(vals) & (vals > 0)
+        depth[key], value[key] = grains[ok], vals[ok]
+    lobe_depth, lobe_value = _lobe_readings(traj, sign)
+    for key in lobe_depth:
+        d, v = np.asarray(lobe_depth[key], dtype=float), np.asarray(lobe_value[key])
+        depth[key], value[key] = d, v
+    return Observables(depth=depth, value=value)

@@ -1,0 +1,43 @@
+"""``granaudit exponents``: fitted depth exponents of one scene against theory."""
+
+from __future__ import annotations
+
+from granaudit.output import emit_json, emit_table
+from verification.exponents import INTEGRATOR, measure_exponents
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--p", type=float, default=1.5, help="contact exponent (default 1.5)")
+    parser.add_argument("--vi", type=float, default=0.1, help="impulse (default 0.1)")
+    parser.add_argument("--N", type=int, default=2000, help="grains (default 2000)")
+    parser.add_argument("--integrator", default=INTEGRATOR, help=f"default {INTEGRATOR}")
+
+
+def _fmt(x: float, digits: int = 4) -> str:
+    return "nan" if x != x else f"{x:.{digits}f}"
+
+
+def exponent_rows(doc: dict):
+    for name, o in doc["observables"].items():
+        yield [name, _fmt(o["exponent"]), _fmt(o["stat_err"]), _fmt(o["sys_err"]),
+               _fmt(o["theory"]), _fmt(o["z"], 2), o["verdict"]]
+
+
+def verdict_style(row) -> str | None:
+    return {"agrees": "green", "tension": "yellow", "disagrees": "red"}.get(row[-1])
+
+
+def run(args) -> int:
+    from numerics.scene import Scene
+
+    Scene(p=args.p, v_i=args.vi, N=args.N, integrator=args.integrator)  # validates
+    doc = measure_exponents(args.p, args.vi, args.N, args.integrator)
+    if args.json:
+        emit_json(doc)
+        return 0
+    s = doc["scene"]
+    emit_table(f"depth exponents, p = {s['p']:g}, v_i = {s['v_i']:g}, N = {s['N']}, "
+               f"fit h in [{doc['fit_range'][0]:g}, {doc['fit_range'][1]:g}]",
+               ["observable", "exponent", "stat", "sys", "theory", "z", "verdict"],
+               exponent_rows(doc), styles=verdict_style)
+    return 0

@@ -1,0 +1,89 @@
+"""A disk cache of computed results, keyed by the job, its arguments and the code.
+
+Entries are JSON files written atomically (a temporary file in the same folder, then
+``os.replace``), so an interrupted or concurrent writer never leaves half an entry; each
+holds a sha256 of its payload, so a corrupt entry is detected, dropped and recomputed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pathlib
+import tempfile
+from functools import lru_cache
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+CODE_PACKAGES = ("theory", "numerics", "verification")
+
+
+@lru_cache(maxsize=1)
+def code_version() -> str:
+    """sha256 over the sources that produce results: any edit invalidates the cache."""
+    digest = hashlib.sha256()
+    for package in CODE_PACKAGES:
+        for path in sorted((ROOT / package).glob("*.py")):
+            digest.update(path.name.encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def default_folder() -> pathlib.Path:
+    env = os.environ.get("GRANAUDIT_CACHE")
+    if env:
+        return pathlib.Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or pathlib.Path.home() / ".cache"
+    return pathlib.Path(base) / "granaudit"
+
+
+def _digest(payload) -> str:
+    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
+
+
+class Cache:
+    """``get(job, **args)`` / ``put(job, result, **args)`` on a folder of JSON entries."""
+
+    def __init__(self, folder: os.PathLike | None = None):
+        self.folder = pathlib.Path(folder) if folder is not None else default_folder()
+
+    def key(self, job: str, **args) -> str:
+        return _digest({"job": job, "args": args, "code": code_version()})[:32]
+
+    def path(self, job: str, **args) -> pathlib.Path:
+        return self.folder / f"{job}-{self.key(job, **args)}.json"
+
+    def get(self, job: str, **args):
+        """The cached result, or None when absent or corrupt (a corrupt file is removed)."""
+        path = self.path(job, **args)
+        try:
+            entry = json.loads(path.read_text())
+            intact = entry["sha256"] == _digest(entry["payload"])
+            if intact and entry["key"] == self.key(job, **args):
+                return entry["payload"]
+        except FileNotFoundError:
+            return None
+        except (OSError, ValueError, KeyError, TypeError):
+            pass
+        path.unlink(missing_ok=True)
+        return None
+
+    def put(self, job: str, payload, **args) -> None:
+        self.folder.mkdir(parents=True, exist_ok=True)
+        entry = {"key": self.key(job, **args), "args": args, "sha256": _digest(payload),
+                 "payload": payload}
+        write_atomic(self.path(job, **args), json.dumps(entry, sort_keys=True))
+
+
+def write_atomic(path: pathlib.Path, text: str) -> None:
+    """Write ``text`` to ``path`` so that readers see the old file or the new, never half."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)

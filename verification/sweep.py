@@ -1,0 +1,90 @@
+"""Exponents over ranges of p and v_i, through any concurrent.futures.Executor, cached.
+
+The default executor is a process pool over the local cores; dask.distributed's
+``Client.get_executor()`` works unchanged.  Results come back in the order of the grid
+whatever the order of completion, so the output is bit-identical for any worker count.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+
+from verification.cache import Cache
+from verification.exponents import measure_exponents
+
+DEFAULT_P = tuple(1.0 + 5.0 * k / 20 for k in range(21))  # 1 to 6, 21 values
+DEFAULT_VI = (1e-3, 1e-2, 1e-1, 1.0)
+JOB = "exponents"
+
+
+def exponents_job(p: float, v_i: float, N: int) -> dict:
+    """One grid point (a top-level function, so any executor can pickle it)."""
+    return measure_exponents(p, v_i, N)
+
+
+def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
+          executor: Executor | None = None, cache: Cache | None = None,
+          progress: Callable[[int, int], None] | None = None) -> list[dict]:
+    """measure_exponents for every (p, v_i), v_i outer; cached entries are reused."""
+    grid = [(float(p), float(v)) for v in vis for p in ps]
+    results: list[dict | None] = [None] * len(grid)
+    pending = []
+    for i, (p, v) in enumerate(grid):
+        hit = cache.get(JOB, p=p, v_i=v, N=N) if cache else None
+        if hit is None:
+            pending.append(i)
+        else:
+            results[i] = hit | {"cached": True}
+    done = len(grid) - len(pending)
+    if progress:
+        progress(done, len(grid))
+    own = executor is None and pending
+    if own:
+        executor = ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1))
+    try:
+        futures = {executor.submit(exponents_job, grid[i][0], grid[i][1], N): i
+                   for i in pending}
+        for future in as_completed(futures):
+            i = futures[future]
+            result = future.result()
+            if cache:
+                cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
+            results[i] = result | {"cached": False}
+            done += 1
+            if progress:
+                progress(done, len(grid))
+    finally:
+        if own:
+            executor.shutdown(wait=True, cancel_futures=True)
+    return results
+
+
+def regime_map(results: list[dict]) -> dict:
+    """{observable: {v_i: [(p, verdict), ...]}}: where each of the paper's laws holds."""
+    out: dict = {}
+    for r in results:
+        p, v = r["scene"]["p"], r["scene"]["v_i"]
+        for name, obs in r["observables"].items():
+            out.setdefault(name, {}).setdefault(str(v), []).append((p, obs["verdict"]))
+    return out
+
+
+def regime_summary(results: list[dict]) -> dict:
+    """Per observable and v_i, the p ranges (runs of consecutive grid points) that agree."""
+    summary: dict = {}
+    for name, by_vi in regime_map(results).items():
+        for v, rows in by_vi.items():
+            runs, start, last = [], None, None
+            for p, verdict in sorted(rows):
+                if verdict == "agrees":
+                    start = p if start is None else start
+                    last = p
+                elif start is not None:
+                    runs.append([start, last])
+                    start = None
+            if start is not None:
+                runs.append([start, last])
+            summary.setdefault(name, {})[v] = runs
+    return summary
