@@ -46,12 +46,6 @@ def hankel1_via_jy(nu, x) -> acb:
     return acb(x.bessel_j(nu), x.bessel_y(nu))
 
 
-def relative_radius(z: acb) -> float:
-    """An upper bound on |z - z_true| / |z_true|, as a float (inf if the ball contains 0)."""
-    bits = z.rel_accuracy_bits()
-    return 2.0 ** (-bits) if bits < 10**6 else 0.0
-
-
 def certified_digits(z: acb) -> float:
     """Significant digits the ball certifies (normwise): -log10 of its relative radius."""
     return z.rel_accuracy_bits() / LOG2_10

@@ -72,3 +72,15 @@ def test_grid_precision_restored_and_adapts():
     balls = normal_mode_grid(np.linspace(5.0, 60.0, 12), 1.0, 1e6, digits=30)
     assert flint.ctx.prec == old
     assert max(b.prec for b in balls) > min(b.prec for b in balls)  # x ~ 10..50 needs more bits
+
+
+def test_certified_digits_of_a_ball():
+    from numerics.hankel_arb import certified_digits
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 200
+    try:
+        z = flint.acb(flint.arb(1, flint.arb("1e-20")), 0)  # 1 +/- 1e-20
+        assert 19.5 < certified_digits(z) < 20.5  # rel radius 1e-20
+    finally:
+        flint.ctx.prec = old
