@@ -20,7 +20,8 @@ from theory.derivation import Derivation, exponent_of, simplify_positive
 
 
 @lru_cache(maxsize=4)
-def _normal_mode(frequency: sp.Expr, c1: sp.Expr) -> Derivation:
+def normal_mode(frequency: sp.Expr, c1: sp.Expr) -> Derivation:
+    """[HJK eq. 6] from the continuum chain, cached by (frequency, c1)."""
     return normal_mode_equation(frequency, c1)
 
 
@@ -78,4 +79,4 @@ def eq6_coefficients(claims: dict) -> dict:
     defs = claims["text:continuum-definitions"].asserted
     c1 = string_speed(defs, claims["text:string-speed"].asserted["c_1"])
     freq = claims["text:normal-mode"].asserted["frequency"]
-    return _normal_mode(freq, c1).coefficients
+    return normal_mode(freq, c1).coefficients

@@ -13,9 +13,10 @@ import sympy as sp
 
 from theory import model as M
 from theory.asymptotics import asymptotic_mode, group_velocity, hankel_rule_error
-from theory.bessel import bessel_residual, eq6_coefficients, match_bessel, parse_cylinder
-from theory.continuum import asserted_psi_tt, continuum_limit, normal_mode_equation, string_speed
-from theory.derivation import exponent_of, simplify_positive, vanishes
+from theory.bessel import normal_mode, bessel_residual, eq6_coefficients, match_bessel
+from theory.bessel import parse_cylinder
+from theory.continuum import asserted_psi_tt, continuum_limit, string_speed
+from theory.derivation import exponent_of, limit_positive, simplify_positive, vanishes
 from theory.dimensions import DIMENSIONLESS, MU_PROFILE, check_relation, dimension_of
 from theory.exponents import lattice_dispersion_exponents, mode_chain, paper_exponents
 from theory.grain_velocity import (
@@ -58,7 +59,8 @@ def _same(a, b) -> bool:
 
 
 def _fmt(e) -> str:
-    return sp.sstr(sp.simplify(e))
+    e = sp.sympify(e)
+    return sp.sstr(sp.factor(e) if e.is_rational_function() and sp.count_ops(e) < 30 else e)
 
 
 def _dims(lhs, rhs, functions=None) -> str:
@@ -240,13 +242,13 @@ def _mu_subs(expr, claims):
 
 @check("eq3")
 def _eq3(c, claims):
-    rhs = _mu_subs(c.asserted["rhs"], claims)
+    rhs = sp.expand(_mu_subs(c.asserted["rhs"], claims))
     r_free = linearized_chain("free-top").first - rhs
     r_eq3 = linearized_chain("eq3").first - rhs
     ok_free, how_free = vanishes(r_free)
     ok_eq3, _ = vanishes(r_eq3)
     coeff_free = linearized_chain("free-top").first.coeff(M.psi_prev)
-    ratio = sp.limit(simplify_positive(coeff_free / rhs.coeff(M.psi_prev)), n, sp.oo)
+    ratio = limit_positive(coeff_free / rhs.coeff(M.psi_prev), n)
     corrected = ok_eq3 and ratio == 1
     verdict = decide(ok_free, corrected=corrected)
     ev = (f"first-order expansion of eq. 1 minus eq. 3, free top: {how_free}; with the loads of "
@@ -279,7 +281,7 @@ def _eq4(c, claims):
     scale = c.asserted["scale"]
     q_eq3 = simplify_positive(scale / M.static_overlap(n))
     q_free = simplify_positive(scale / M.static_overlap(n - 1))
-    lim = sp.limit(q_free, n, sp.oo)
+    lim = limit_positive(q_free, n)
     worst = sp.Max(*[q_free.subs({n: 2, p: q}) for q in P_SAMPLES])
     ok = _same(q_eq3, 1) and lim == 1
     ratio = second_to_first_ratio(n)
@@ -326,7 +328,7 @@ def _string_speed(c, claims):
 
 
 @check("text:normal-mode")
-def _normal_mode(c, claims):
+def _normal_mode_check(c, claims):
     arg = dimension_of(c.asserted["frequency"] * M.t)
     ok = all(sp.simplify(arg[b] - DIMENSIONLESS[b]) == 0 for b in arg)
     return _v(c, "not-checkable" if ok else "fails", "an ansatz; its phase Omega t is "
@@ -339,7 +341,7 @@ def _eq6(c, claims):
     co = eq6_coefficients(claims)
     defs = claims["text:continuum-definitions"].asserted
     c1 = string_speed(defs, claims["text:string-speed"].asserted["c_1"])
-    derived = normal_mode_equation(claims["text:normal-mode"].asserted["frequency"], c1).result
+    derived = normal_mode(claims["text:normal-mode"].asserted["frequency"], c1).result
     ok, how = vanishes(derived - c.asserted["lhs"])
     return _v(c, decide(ok), f"normal mode in the continuum chain, divided by mu(h), minus eq. 6: "
               f"{how}; u' coefficient {_fmt(co[chr(117) + chr(39)])}",
@@ -519,6 +521,7 @@ def _power_counting(k_def):
                           _exp("phase_velocity"), k_def)
 
 
+@lru_cache(maxsize=8)
 def _beta_relation_is_dominant(beta_rel=None):
     """(asserted beta relation is the dominant balance with k = omega/v_ph, evidence)."""
     from theory.claims import by_id

@@ -84,34 +84,53 @@ def _random_point(symbols, rng: random.Random) -> dict:
     return point
 
 
-def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, str]:
-    """Whether ``expr`` is identically zero; returns (answer, how it was decided).
-
-    Symbolic simplification first; if undecided, ``samples`` random rational points of all free
-    symbols (p in (11/31, 97/7), integers in 2..40) evaluated to 30 digits.
-    """
-    expr = sp.sympify(expr)
-    if expr == 0:
-        return True, "symbolically zero"
-    simplified = simplify_positive(expr)
-    if simplified == 0:
-        return True, "symbolically zero"
-    free = sorted(simplified.free_symbols, key=str)
-    if not free:
-        value = complex(sp.N(simplified, 30))
-        return abs(value) < 1e-25, f"constant {sp.N(simplified, 6)}"
+def _sampled(expr: sp.Expr, samples: int, seed: int) -> float:
+    """Largest |expr| at ``samples`` random rational points of its free symbols, 30 digits."""
+    free = sorted(expr.free_symbols, key=str)
     rng = random.Random(seed)
     worst = 0.0
     for _ in range(samples):
-        value = complex(sp.N(simplified.subs(_random_point(free, rng)), 30))
+        value = complex(sp.N(expr.subs(_random_point(free, rng)), 30))
         worst = max(worst, abs(value))
+        if worst >= 1e-20:  # one clearly nonzero point decides
+            break
+    return worst
+
+
+def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, str]:
+    """Whether ``expr`` is identically zero; returns (answer, how it was decided).
+
+    A cheap normal form first; then ``samples`` random rational points of all free symbols
+    (p in (11/31, 97/7), integers in 2..40) evaluated to 30 digits: a nonzero value decides
+    "nonzero"; otherwise full simplification is tried to say "symbolically zero", and the
+    numeric verdict is reported where sympy cannot decide.
+    """
+    expr = sp.sympify(expr)
+    quick = sp.expand(tidy(expr))
+    if quick == 0:
+        return True, "symbolically zero"
+    if not quick.free_symbols:
+        value = complex(sp.N(quick, 30))
+        return abs(value) < 1e-25, f"constant {sp.N(quick, 6)}"
+    worst = _sampled(quick, samples, seed)
     # 30-digit evaluation: a true zero leaves round-off below 1e-20
-    if worst < 1e-20:
-        return True, f"zero at {samples} random numeric points (|residual| < 1e-20)"
-    return False, f"nonzero (max |residual| = {worst:.3g} at {samples} random points)"
+    if worst >= 1e-20:
+        return False, f"nonzero (|residual| = {worst:.3g} at a random rational point)"
+    if simplify_positive(expr) == 0:
+        return True, "symbolically zero"
+    return True, f"zero at {samples} random numeric points (|residual| < 1e-20)"
 
 
 def exponent_of(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:
-    """The power-law exponent ``var d/dvar log|expr|`` of a power law in ``var``."""
-    expr = sp.sympify(expr)
+    """The power-law exponent of ``expr`` in ``var`` (``var d/dvar log|expr|``)."""
+    expr = tidy(sp.sympify(expr))
+    coeff, power = sp.powsimp(expr, force=True).as_coeff_exponent(var)
+    if var not in coeff.free_symbols:
+        return sp.expand(power)
     return simplify_positive(sp.expand_log(sp.log(sp.Abs(expr)).diff(var) * var, force=True))
+
+
+def limit_positive(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:
+    """``lim expr`` as ``var -> oo`` for a positive product of powers, taken on its logarithm."""
+    log_expr = sp.expand(sp.expand_log(sp.log(tidy(expr)), force=True))
+    return sp.exp(sp.limit(log_expr, var, sp.oo))

@@ -24,15 +24,17 @@ def balance_terms(a_psi: sp.Expr, mu_exp: sp.Expr) -> dict[str, sp.Expr]:
     of h), "1/h^2" (none on the phase).
     """
     kappa = sp.Symbol("kappa", positive=True)
+    A, B = sp.symbols("A B", real=True)  # generic exponents, substituted at the end
     h = M.h
     phase = sp.exp(sp.I * kappa * h ** (S + 1))
-    psi = h**a_psi * phase
-    expr = sp.expand(sp.diff(h**mu_exp * sp.diff(psi, h), h) / phase)
+    psi = h**A * phase
+    expr = sp.expand(sp.powsimp(sp.diff(h**B * sp.diff(psi, h), h) / phase, force=True))
     out: dict[str, sp.Expr] = {}
     for term in sp.Add.make_args(expr):
         power_of_kappa = sp.degree(term, kappa)
         name = {2: "k k", 1: "k/h", 0: "1/h^2"}[int(power_of_kappa)]
-        out[name] = simplify_positive(exponent_of(term.subs(kappa, 1), h))
+        exponent = exponent_of(term.subs(kappa, 1), h)
+        out[name] = sp.expand(exponent.subs({A: a_psi, B: mu_exp}))
     return out
 
 
@@ -53,7 +55,7 @@ def power_counting(a_psi, mu_exp, vph_exp, k_def) -> Derivation:
     s_val = d.add("substitute", ["text:wavenumber", "eq11", "eq16"],
                   wavenumber_exponent(k_def, vph_exp))
     terms = balance_terms(a_psi, mu_exp)
-    terms = {name: simplify_positive(e.subs(S, s_val)) for name, e in terms.items()}
+    terms = {name: sp.expand(e.subs(S, s_val)) for name, e in terms.items()}
     d.add("power counting", ["eq12", "eq13", "eq14"], terms)
     d.relations = {name: sp.expand(relation_from_balance(e)) for name, e in terms.items()}
     d.s = s_val

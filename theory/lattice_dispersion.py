@@ -26,6 +26,7 @@ C = sp.Symbol("c", positive=True)
 MU = sp.Symbol("mu", positive=True)
 
 
+@lru_cache(maxsize=1)
 def dispersion_relation() -> sp.Expr:
     """``omega^2`` of the plane wave ``psi_j = exp(i(k j - omega t))`` in a uniform chain."""
     j = sp.Symbol("j", integer=True)
