@@ -83,6 +83,14 @@ def hankel1_certified(nu, x, digits: float = 30, route=hankel1_via_k) -> Ball:
         flint.ctx.prec = old
 
 
+def _series_loss(x: float) -> int:
+    """Bits Arb's convergent series for K_nu(-ix) cancels at x ~ 10..55: ~1.45 x (measured).
+
+    A first guess only (no correctness rests on it): it saves the retry in that range.
+    """
+    return int(1.5 * x) if 10.0 < x < 60.0 else 0
+
+
 def _mode_constants(p, zeta, t, c1, a) -> tuple:
     """(xi, gamma, theta, nu as acb, (2/(pi i)) e^{-i nu pi/2} e^{-i omega t}) at ctx.prec."""
     p_ = _arb(p)
@@ -110,8 +118,10 @@ def normal_mode_grid(depths, zeta, p, digits: float = 30, t=0, c1=1, a=1) -> lis
     constants = {}
     out = []
     try:
+        x_scale = float(zeta) / (0.5 + 0.5 / float(p))
+        gamma_f = 0.5 + 0.5 / float(p)
         for h in depths:
-            prec = base
+            prec = base + _series_loss(x_scale * float(h) ** gamma_f)
             while True:
                 flint.ctx.prec = prec
                 if prec not in constants:
