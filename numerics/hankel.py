@@ -56,7 +56,10 @@ def u_zeta(h, zeta, p, dps: int = 30, derivative: int = 0):
         h, zeta = mp.mpf(h), mp.mpf(zeta)
         if not h > 0:
             raise ValueError(f"depth h must be > 0, got {h}")
-        guard = _chain_rule_guard(h, derivative)
+        with mp.workdps(15):
+            ind15 = ModeIndices.of(p)
+            log10_x = mp.log10(abs(zeta) / ind15.gamma) + ind15.gamma * mp.log10(h)
+        guard = _chain_rule_guard(h, derivative) + max(0, int(mp.ceil(log10_x)))
     with mp.workdps(dps + guard):
         ind = ModeIndices.of(p)
         theta = zeta / ind.gamma
@@ -81,6 +84,8 @@ def u_zeta(h, zeta, p, dps: int = 30, derivative: int = 0):
 def _chain_rule_guard(h, derivative: int) -> int:
     """Extra digits for the chain rule at small h: its terms reach h^-k times the result.
 
+    (u_zeta adds log10(x) more for large x = theta h^gamma: the phase of H is x itself.)
+
     For h < 1 the k-th derivative's terms are up to h^-k |H| while u^(k) ~ h^(2 gamma - k)
     near the top, so ~ (k + 2) log10(1/h) digits cancel (gamma <= 1); 10 more as margin.
     """
@@ -101,9 +106,14 @@ def psi_zeta(h, t, zeta, p, c1=1, a=1, dps: int = 30, dh: int = 0, dt: int = 0):
     if dt not in (0, 1, 2):
         raise ValueError(f"dt must be 0, 1 or 2, got {dt!r}")
     with mp.workdps(dps):
-        omega = mode_frequency(zeta, p, c1, a, dps)
-        phase = mp.expj(-omega * mp.mpf(t)) * (-1j * omega) ** dt
-        return +(u_zeta(h, zeta, p, dps, dh) * phase)
+        wt = abs(mode_frequency(zeta, p, c1, a, 15) * mp.mpf(t))
+        guard = 5 + (max(0, int(mp.ceil(mp.log10(wt)))) if wt > 0 else 0)  # phase omega t
+    with mp.workdps(dps + guard):
+        omega = mode_frequency(zeta, p, c1, a, dps + guard)
+        out = u_zeta(h, zeta, p, dps + guard, dh) * mp.expj(-omega * mp.mpf(t)) \
+            * (-1j * omega) ** dt
+    with mp.workdps(dps):
+        return +out
 
 
 def residual_eq6(h, zeta, p, dps: int = 30):

@@ -69,7 +69,7 @@ def test_p1_closed_form():
         assert agree_digits(u_zeta(h, 2, 1, dps=40), exact) > 38  # 40 dps, ~2 lost in rounding
 
 
-@pytest.mark.parametrize("h", ["1e-6", "0.5", "3", "1e4"])
+@pytest.mark.parametrize("h", ["1e-6", "0.5", "3", "1e4", "1e15"])
 @pytest.mark.parametrize("p", [1.5, 4.0])
 def test_torture_two_precisions(h, p):
     a = u_zeta(h, 0.7, p, dps=30, derivative=2)
@@ -115,6 +115,12 @@ def test_residual_detects_a_wrong_order():
 def test_residual_eq5_vanishes(p):
     r = residual_eq5("12.5", "0.8", "1.3", p, c1=2.0, a=0.5, dps=30)
     assert r < 1e-27  # rounding only
+
+
+@pytest.mark.parametrize("t", ["0.3", "1e12"])
+def test_psi_torture_two_precisions(t):
+    # the phase omega t and x = theta h^gamma get guard digits: no loss at large t or h
+    assert agree_digits(psi_zeta("1e9", t, 1, 2.0, dps=30), psi_zeta("1e9", t, 1, 2.0, dps=60)) > 29
 
 
 def test_psi_time_factor():
