@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import time
 
 import mpmath as mp
@@ -100,6 +101,20 @@ def by_argument(nu: float, repeat: int) -> list[dict]:
     return rows
 
 
+def print_map() -> None:
+    """The accuracy map (numerics/hankel_accuracy.py): certified digits per (p, x) decade."""
+    from numerics.hankel_accuracy import accuracy_map
+
+    ps = [1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12]
+    xs = [10.0**k for k in range(-10, 17)] + [2.5e15]
+    m = accuracy_map(ps, xs)
+    for name, table in m["digits"].items():
+        print(f"\n{name}: certified correct digits; rows p, columns log10 x (last: 2.5e15)")
+        print("p \\ x     " + " ".join(f"{math.log10(x):>3.0f}" for x in xs))
+        for p, row in zip(ps, table, strict=True):
+            print(f"{p:<12.10g} " + " ".join(f"{d:3d}" for d in row))
+
+
 def _mpc60(z):
     with mp.workdps(60):
         return _mpc(z)
@@ -112,7 +127,11 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--by-x", action="store_true", help="per-call cost and digits per decade")
+    ap.add_argument("--map", action="store_true", help="print the accuracy map and exit")
     args = ap.parse_args()
+    if args.map:
+        print_map()
+        return
     if args.by_x:
         nu = 1 / (1 + args.p)
         rows = by_argument(nu, args.repeat)
