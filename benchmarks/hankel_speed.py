@@ -110,7 +110,7 @@ def print_map() -> None:
     m = accuracy_map(ps, xs)
     for name, table in m["digits"].items():
         print(f"\n{name}: certified correct digits; rows p, columns log10 x (last: 2.5e15)")
-        print("p \\ x       " + " ".join(f"{math.log10(x):>3.0f}" for x in xs))
+        print("p \\ x        " + " ".join(f"{math.log10(x):>3.0f}" for x in xs))
         for p, row in zip(ps, table, strict=True):
             print(f"{p:<12.10g} " + " ".join(f"{d:3d}" for d in row))
 
