@@ -27,20 +27,27 @@ from verification.observables import READINGS, measure
 
 FIT_RANGE = (1 / 100, 1 / 2)  # of N: past the top's transient, well before the wall
 RANGE_VARIANTS = ((1 / 200, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))
-DT_FACTOR = 1.5
+DT_FACTOR = 2.0
 N_FACTOR = 2
 SNAPSHOTS = 48  # velocity snapshots for N_lead, geometric in time
-INTEGRATOR = "pefrl"  # 4th order, conserves energy to ~1e-8 at its default dt here
+DEEPEST = 0.8  # record grains down to 0.8 N: past every fit range, short of the wall
+INTEGRATOR = "pefrl"  # 4th order symplectic, the cheapest at this accuracy here
+# dt omega_max = 0.6 for pefrl: trajectory error <= 2e-8 (p = 1.5, 6), <= 3e-4 where
+# contacts open at p = 1 (against dt omega_max = 0.15, measured); dt is a sys variation
+DT_OMEGA = {"pefrl": 0.6}
 Z_AGREE, Z_TENSION = 2.0, 4.0  # |z| below: agrees; below Z_TENSION: tension; else disagrees
 
 
 def harness_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
                   dt: float | None = None) -> Scene:
-    """The baseline scene: every grain depth recorded geometrically, snapshots in time."""
+    """The baseline scene: grains recorded geometrically down to DEEPEST N, snapshots."""
     probe = Scene(p=p, v_i=v_i, N=N, integrator=integrator, dt=dt)
-    t0, t1 = front_time(probe, max(2.0, N * RANGE_VARIANTS[0][0])), front_time(probe, 0.8 * N)
-    snaps = tuple(float(t) for t in np.geomspace(t0, t1, SNAPSHOTS))
-    return dataclasses.replace(probe, record=default_record(N), snapshots=snaps)
+    if dt is None and integrator in DT_OMEGA:
+        dt = DT_OMEGA[integrator] / make_plan(probe).omega_max
+    t0 = front_time(probe, max(2.0, N * RANGE_VARIANTS[0][0]))
+    snaps = tuple(float(t) for t in np.geomspace(t0, front_time(probe, DEEPEST * N), SNAPSHOTS))
+    record = tuple(n for n in default_record(N) if n <= DEEPEST * N)
+    return dataclasses.replace(probe, record=record, snapshots=snaps, dt=dt)
 
 
 def variant_scenes(base: Scene, dt: float, t_end: float) -> dict[str, Scene]:
@@ -86,11 +93,10 @@ def theory_exponents(p: float) -> dict[str, dict[str, float]]:
             for name in OBSERVABLE_EXPONENTS}
 
 
-def analyse(runs: dict[str, Trajectory], N: int, p: float) -> dict:
-    """Exponents with both errors for the four observables from the runs."""
+def fitted(runs: dict[str, Trajectory], N: int) -> dict:
+    """Exponents with statistical and systematic errors for the four observables."""
     obs = {key: measure(traj, reflection_times(traj)) for key, traj in runs.items()}
     obs["resolution"] = measure(subsampled(runs["base"]), reflection_times(runs["base"]))
-    theory = theory_exponents(p)
     out = {}
     for name, readings in READINGS.items():
         try:
@@ -98,8 +104,7 @@ def analyse(runs: dict[str, Trajectory], N: int, p: float) -> dict:
             fit = fit_power_law(h, y, FIT_RANGE[0] * N, FIT_RANGE[1] * N)
         except FitError as exc:
             out[name] = dict(exponent=math.nan, stat_err=math.nan, sys_err=math.nan,
-                             theory=theory[name]["paper"], z=math.nan, verdict="no-signal",
-                             reason=str(exc))
+                             paper_style_err=math.nan, reason=str(exc))
             continue
         k = fit.exponent
         shifts = {
@@ -111,30 +116,43 @@ def analyse(runs: dict[str, Trajectory], N: int, p: float) -> dict:
         }
         parts = {f: max((abs(s - k) for s in v if math.isfinite(s)), default=0.0)
                  for f, v in shifts.items()}
-        sys_err = math.sqrt(sum(x * x for x in parts.values()))
-        total = math.hypot(fit.stat_err, sys_err)
-        z = (k - theory[name]["paper"]) / total if total > 0 else math.nan
-        z_alt = (k - theory[name]["lattice-dispersion"]) / total if total > 0 else math.nan
         out[name] = dict(
-            exponent=k, stat_err=fit.stat_err, sys_err=sys_err, paper_style_err=fit.stat_err,
-            theory=theory[name]["paper"], z=z, verdict=verdict(z),
-            theory_lattice=theory[name]["lattice-dispersion"], z_lattice=z_alt,
-            verdict_lattice=verdict(z_alt), sys_breakdown=parts,
-            variants={f: v for f, v in shifts.items()}, fit=fit.to_dict(),
+            exponent=k, stat_err=fit.stat_err, sys_err=math.sqrt(sum(x * x for x in parts.values())),
+            paper_style_err=fit.stat_err, sys_breakdown=parts, variants=shifts,
+            fit=fit.to_dict(),
         )
     return out
 
 
+def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
+    """Add theory, z = (measured - theory)/total error and the verdict, per theory set."""
+    out = {}
+    for name, o in observables.items():
+        total = math.hypot(o["stat_err"], o["sys_err"])
+        row = dict(o)
+        for which, value in theory[name].items():
+            z = (o["exponent"] - value) / total if total > 0 else math.nan
+            suffix = "" if which == "paper" else "_" + which.replace("-", "_")
+            row |= {f"theory{suffix}": value, f"z{suffix}": z, f"verdict{suffix}": verdict(z)}
+        out[name] = row
+    return out
+
+
 def measure_exponents(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
-                      dt: float | None = None) -> dict:
-    """Run the baseline and variant scenes and fit; the `granaudit exponents` document."""
+                      dt: float | None = None, theory: dict | None = None) -> dict:
+    """Run the baseline and variant scenes and fit; the `granaudit exponents` document.
+
+    ``theory=False`` leaves out the comparison (the sweep adds it in the parent).
+    """
     start = time.perf_counter()
     base = harness_scene(p, v_i, N, integrator, dt)
     runs = {"base": simulate(base)}
     plan = runs["base"].plan
     for key, scene in variant_scenes(base, plan.dt, plan.t_end).items():
         runs[key] = simulate(scene)
-    result = analyse(runs, N, p)
+    result = fitted(runs, N)
+    if theory is not False:
+        result = compare(result, theory or theory_exponents(p))
     return {
         "scene": dict(p=p, v_i=v_i, N=N, integrator=integrator, dt=plan.dt,
                       t_end=plan.t_end, eta=base.eta),
@@ -145,4 +163,3 @@ def measure_exponents(p: float, v_i: float, N: int = 2000, integrator: str = INT
     }
 
 
-__all__ = ["measure_exponents", "harness_scene", "analyse", "verdict", "make_plan"]

@@ -12,7 +12,7 @@ from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 
 from verification.cache import Cache
-from verification.exponents import measure_exponents
+from verification.exponents import compare, measure_exponents, theory_exponents
 
 DEFAULT_P = tuple(1.0 + 5.0 * k / 20 for k in range(21))  # 1 to 6, 21 values
 DEFAULT_VI = (1e-3, 1e-2, 1e-1, 1.0)
@@ -20,14 +20,23 @@ JOB = "exponents"
 
 
 def exponents_job(p: float, v_i: float, N: int) -> dict:
-    """One grid point (a top-level function, so any executor can pickle it)."""
-    return measure_exponents(p, v_i, N)
+    """One grid point, measured only (a top-level function: any executor can pickle it)."""
+    return measure_exponents(p, v_i, N, theory=False)
+
+
+def with_theory(result: dict, theory: dict) -> dict:
+    """The measurement compared with theory's exponents at its p (computed fresh)."""
+    return result | {"observables": compare(result["observables"], theory)}
 
 
 def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
           executor: Executor | None = None, cache: Cache | None = None,
           progress: Callable[[int, int], None] | None = None) -> list[dict]:
-    """measure_exponents for every (p, v_i), v_i outer; cached entries are reused."""
+    """measure_exponents for every (p, v_i), v_i outer; cached entries are reused.
+
+    Workers measure; the comparison with theory is made here, so the cache holds only
+    measurements and theory's derivation runs once, while the workers simulate.
+    """
     grid = [(float(p), float(v)) for v in vis for p in ps]
     results: list[dict | None] = [None] * len(grid)
     pending = []
@@ -36,7 +45,7 @@ def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
         if hit is None:
             pending.append(i)
         else:
-            results[i] = hit | {"cached": True}
+            results[i] = hit
     done = len(grid) - len(pending)
     if progress:
         progress(done, len(grid))
@@ -46,19 +55,20 @@ def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
     try:
         futures = {executor.submit(exponents_job, grid[i][0], grid[i][1], N): i
                    for i in pending}
+        theory = {p: theory_exponents(p) for p, _ in grid}  # while the workers simulate
         for future in as_completed(futures):
             i = futures[future]
             result = future.result()
             if cache:
                 cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
-            results[i] = result | {"cached": False}
+            results[i] = result
             done += 1
             if progress:
                 progress(done, len(grid))
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
-    return results
+    return [with_theory(r, theory[p]) for r, (p, _) in zip(results, grid, strict=True)]
 
 
 def regime_map(results: list[dict]) -> dict:
