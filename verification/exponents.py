@@ -116,8 +116,9 @@ def fitted(runs: dict[str, Trajectory], N: int) -> dict:
         }
         parts = {f: max((abs(s - k) for s in v if math.isfinite(s)), default=0.0)
                  for f, v in shifts.items()}
+        sys_err = math.sqrt(sum(x * x for x in parts.values()))
         out[name] = dict(
-            exponent=k, stat_err=fit.stat_err, sys_err=math.sqrt(sum(x * x for x in parts.values())),
+            exponent=k, stat_err=fit.stat_err, sys_err=sys_err,
             paper_style_err=fit.stat_err, sys_breakdown=parts, variants=shifts,
             fit=fit.to_dict(),
         )
