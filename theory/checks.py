@@ -13,8 +13,13 @@ import sympy as sp
 
 from theory import model as M
 from theory.asymptotics import asymptotic_mode, group_velocity, hankel_rule_error
-from theory.bessel import normal_mode, bessel_residual, eq6_coefficients, match_bessel
-from theory.bessel import parse_cylinder
+from theory.bessel import (
+    bessel_residual,
+    eq6_coefficients,
+    match_bessel,
+    normal_mode,
+    parse_cylinder,
+)
 from theory.continuum import asserted_psi_tt, continuum_limit, string_speed
 from theory.derivation import exponent_of, limit_positive, simplify_positive, vanishes
 from theory.dimensions import DIMENSIONLESS, MU_PROFILE, check_relation, dimension_of

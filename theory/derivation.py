@@ -84,8 +84,18 @@ def _random_point(symbols, rng: random.Random) -> dict:
     return point
 
 
+def _generic(expr: sp.Expr) -> sp.Expr:
+    """Unknown functions and their derivatives replaced by independent positive symbols."""
+    expr = expr.doit()
+    kinds = (sp.Subs, sp.Derivative, sp.core.function.AppliedUndef)
+    atoms = [a for kind in kinds for a in sorted(expr.atoms(kind), key=sp.default_sort_key)]
+    # xreplace matches whole subtrees top-down: a higher derivative is one symbol
+    return expr.xreplace({a: sp.Symbol(f"_g{i}", positive=True) for i, a in enumerate(atoms)})
+
+
 def _sampled(expr: sp.Expr, samples: int, seed: int) -> float:
     """Largest |expr| at ``samples`` random rational points of its free symbols, 30 digits."""
+    expr = _generic(expr)
     free = sorted(expr.free_symbols, key=str)
     rng = random.Random(seed)
     worst = 0.0

@@ -1,0 +1,76 @@
+"""Hypothesis: each identity the audit relies on, confirmed by exact substitution of random
+rational p in [1, 10]."""
+
+from __future__ import annotations
+
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+
+from theory import model as M
+from theory.bessel import bessel_residual, eq6_coefficients, match_bessel
+from theory.claims import by_id
+from theory.exponents import lattice_dispersion_exponents, paper_exponents
+from theory.linearization import change_of_variable, force_constant
+
+P = st.fractions(min_value=1, max_value=10, max_denominator=60).map(
+    lambda f: sp.Rational(f.numerator, f.denominator))
+CLAIMS = by_id()
+VALUES = match_bessel(eq6_coefficients(CLAIMS)).values
+E = paper_exponents()
+
+
+def at(expr, q):
+    return sp.nsimplify(sp.sympify(expr).subs(M.p, q))
+
+
+@given(P)
+def test_bessel_parameters(q):
+    xi, gam, nu = (at(VALUES[k], q) for k in ("xi", "gamma", "nu"))
+    assert xi == sp.Rational(1, 2) / q
+    assert gam == sp.Rational(1, 2) + xi == (1 + 1 / q) / 2
+    assert nu == xi / gam == 1 / (1 + q)
+    assert xi - gam / 2 == -(1 - 1 / q) / 4  # [HJK eq. 10]
+
+
+@given(P)
+def test_hankel_form_solves_eq6(q):
+    co = {k: v.subs(M.p, q) for k, v in eq6_coefficients(CLAIMS).items()}
+    args = [VALUES[k].subs(M.p, q) for k in ("xi", "nu", "theta", "gamma")]
+    assert sp.simplify(bessel_residual(*args, co)) == 0
+
+
+@given(P)
+def test_exponent_algebra(q):
+    alpha, beta = at(E["frequency"], q), at(E["grain_velocity"], q)
+    assert beta == sp.Rational(1, 4) - sp.Rational(5, 4) / q - 2 * alpha  # text before eq. 15
+    assert alpha == beta + sp.Rational(1, 4) - sp.Rational(1, 4) / q
+    assert beta == -(sp.Rational(1, 3) + 1 / q) / 4 and alpha == sp.Rational(1, 6) - 1 / (2 * q)
+    assert at(E["period"], q) == -alpha
+    assert at(E["wavelength"], q) == sp.Rational(1, 3)
+    assert at(E["phase_velocity"], q) == (1 - 1 / q) / 2
+
+
+@given(P)
+def test_lattice_dispersion_matches_paper_below_three(q):
+    lat = lattice_dispersion_exponents()
+    for name in ("grain_velocity", "frequency", "period", "wavelength"):
+        same = at(lat[name], q) == at(E[name], q)
+        assert same == (q <= 3), (name, q)  # p = 3: both branches give the same number
+
+
+@given(P, st.integers(min_value=2, max_value=500))
+def test_force_constant_power_law(q, j):
+    ratio = force_constant(j).subs(M.p, q) / force_constant(1).subs(M.p, q)
+    assert sp.simplify(ratio - sp.Integer(j) ** (1 - 1 / q)) == 0
+
+
+@given(P, st.integers(min_value=2, max_value=50))
+def test_change_of_variable_increment(q, j):
+    psi = CLAIMS["eq2"].asserted["psi_n"]
+    free = change_of_variable(psi, "free-top").result.subs({M.p: q, M.n: j, M.m: 1, M.g: 1,
+                                                           M.eta: 7})
+    fixed = change_of_variable(psi, "eq3").result.subs({M.p: q, M.n: j})
+    assert fixed == 0
+    assert sp.N(free, 30) > 0  # the paper's sum leaves delta_n - delta_(n-1) at rest
+
