@@ -7,7 +7,8 @@ from theory.simulation import half_unit, judge_numeric, numeric_check, z_score
 
 def test_z_score_hertz():
     theory, z = z_score("T_max", sp.Rational("0.170"), sp.Rational("0.002"), sp.Rational(3, 2))
-    assert theory == sp.Rational(1, 6) and z == (sp.Rational("0.170") - theory) / sp.Rational("0.002")
+    assert theory == sp.Rational(1, 6)
+    assert z == (sp.Rational("0.170") - theory) / sp.Rational("0.002")
 
 
 def test_judge_numeric():

@@ -136,8 +136,8 @@ def _abstract_displacement(c, claims):
 def _abstract_velocity(c, claims):
     a = c.asserted["exponent"]
     ok = _same(a, _exp("grain_velocity"))
-    return _physics(c, a, ok, f"asserted {_fmt(a)} vs eq. 15 algebra {_fmt(_exp('grain_velocity'))}",
-                    "grain_velocity")
+    note = f"asserted {_fmt(a)} vs eq. 15 algebra {_fmt(_exp('grain_velocity'))}"
+    return _physics(c, a, ok, note, "grain_velocity")
 
 
 @check("abstract:phase-velocity")
@@ -317,7 +317,8 @@ def _continuum_defs(c, claims):
     tau_dim = check_relation(d["tau_1"], M.tau_1)[0]
     ok = profile_ok and rho_dim and tau_dim
     return _v(c, decide(ok), f"mu_n = mu_1 a^(1/p-1) mu(n a): {profile_ok}; rho is mass/length: "
-              f"{rho_dim}; tau_1 is a force: {tau_dim}", rules=("substitute", "dimensional analysis"),
+              f"{rho_dim}; tau_1 is a force: {tau_dim}",
+              rules=("substitute", "dimensional analysis"),
               dims="consistent" if rho_dim and tau_dim else "inconsistent")
 
 
@@ -506,8 +507,9 @@ def _eq13(c, claims):
 def _eq14(c, claims):
     coeff = c.asserted["phase"].coeff(M.phi)
     phase_ok = coeff.is_real is False or coeff == sp.I
+    kind = "a phase" if phase_ok else "a real factor, not a phase"
     return _v(c, "not-checkable", "ansatz; the phase difference phi enters as "
-              f"exp({sp.sstr(coeff)}*phi), {'a phase' if phase_ok else 'a real factor, not a phase'}",
+              f"exp({sp.sstr(coeff)}*phi), {kind}",
               None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",))
 
 
@@ -534,7 +536,8 @@ def _beta_relation_is_dominant(beta_rel=None):
     beta_rel = by_id()["text:beta-relation"].asserted["beta"] if beta_rel is None else beta_rel
     alpha_star = _exp("frequency")
     found = []
-    for label, k_def in (("k = v_ph/omega", M.v_ph / M.omega), ("k = omega/v_ph", M.omega / M.v_ph)):
+    conventions = (("k = v_ph/omega", M.v_ph / M.omega), ("k = omega/v_ph", M.omega / M.v_ph))
+    for label, k_def in conventions:
         pc = _power_counting(k_def)
         at = {name: e.subs(M.alpha, alpha_star) for name, e in pc.terms.items()}
         dominant = max(at, key=lambda name: at[name].subs(p, 2))
@@ -557,9 +560,10 @@ def _beta(c, claims):
     dom = [f for f in found if len(f) == 4 and f[0] == "k = omega/v_ph"][0]
     degenerate = _same(sp.solve(sp.Eq(M.alpha, frequency_relation(_exp("displacement"))),
                                 M.beta)[0], dom[3])
+    same = ", the same relation as omega ~ v/psi: the two equations are dependent"
     ev = (f"asserted relation is {', '.join(matches) or 'no term of eq. 12'}; "
           f"with k = omega/v_ph the dominant '{dom[2]}' balance gives beta = {_fmt(dom[3])}"
-          f"{', the same relation as omega ~ v/psi: the two equations are dependent' if degenerate else ''}")
+          f"{same if degenerate else ''}")
     return _v(c, decide(ok), ev, None if ok else f"dominant balance: beta = {_fmt(dom[3])}; "
               "the exponents need a second, independent argument (e.g. lattice dispersion)",
               ("power counting", "dimensional analysis"))
@@ -646,9 +650,12 @@ def _chain_length(c, claims):
     eta_val = claims["text:elastic-constant"].asserted["eta"].subs(p, M.HERTZ_P)
     N = c.asserted["N"]
     d_N = sp.N((N / eta_val) ** (1 / M.HERTZ_P), 4)  # m = g = 1 in program units
-    return _v(c, "not-checkable", f"a parameter: {N} grains of {sp.N(dens['diameter_m'] * 1000, 3)} mm "
+    size_mm = sp.N(dens["diameter_m"] * 1000, 3)
+    d_um = sp.N(d_N * units["length_m"] * 1e6, 3)
+    strain = sp.N(d_N / grain["diameter"], 3)
+    return _v(c, "not-checkable", f"a parameter: {N} grains of {size_mm} mm "
               f"= {sp.N(N * dens['diameter_m'], 3)} m; bottom overlap (p=3/2) {d_N} program units "
-              f"= {sp.N(d_N * units['length_m'] * 1e6, 3)} um, strain {sp.N(d_N / grain['diameter'], 3)}",
+              f"= {d_um} um, strain {strain}",
               rules=("unit conversion",))
 
 
@@ -661,8 +668,9 @@ def _units_g(c, claims):
     plausible = lo <= gr["g_implied_SI"] <= hi
     return _v(c, decide(exact, corrected=plausible), f"9.80665 m/s^2 in these units is "
               f"{sp.N(gr['g_program'], 6)} (|g-1| = {sp.N(dev, 2)} vs rounding "
-              f"{sp.N(gr['relative_rounding'], 2)}); g = 1 exactly for {sp.N(gr['g_implied_SI'], 6)}"
-              f" m/s^2, the normal gravity at latitude {gr['latitude_deg']} deg (GRS80; Seoul "
+              f"{sp.N(gr['relative_rounding'], 2)}); g = 1 exactly for "
+              f"{sp.N(gr['g_implied_SI'], 6)} m/s^2, the normal gravity at latitude "
+              f"{gr['latitude_deg']} deg (GRS80; Seoul "
               f"37.57 N: {gr['normal_g_seoul']})",
               None if exact else f"g = 1 holds for local g = {sp.N(gr['g_implied_SI'], 5)} m/s^2; "
               f"with standard gravity g = {sp.N(gr['g_program'], 5)}", ("unit conversion",))
@@ -675,7 +683,8 @@ def _grain(c, claims):
     radius_ok = dens["density_if_radius"] <= dens["densest_solid"]
     return _v(c, decide(ok, corrected=radius_ok), f"a 1 mm sphere of 2.36e-5 kg has density "
               f"{dens['density_if_diameter']} kg/m^3 (densest solid, osmium: "
-              f"{dens['densest_solid']}); with 100 as the radius {dens['density_if_radius']} kg/m^3",
+              f"{dens['densest_solid']}); with 100 as the radius "
+              f"{dens['density_if_radius']} kg/m^3",
               None if ok else "physical only if 100 is the radius (2 mm grains); the diameter "
               "does not enter eq. 1 (Delta_0 cancels in the overlaps)", ("unit conversion",))
 
@@ -721,8 +730,10 @@ def _weak(c, claims):
               f"{imp['ratio_top']} > {c.asserted['weak_ratio']}; it falls as "
               f"n^({imp['decay_exponent']}) below {c.asserted['weak_ratio']} for n > "
               f"{imp['depth_below_threshold']}; v_i = {v_si} m/s",
-              None if weak else f"eq. 4 holds only below ~{sp.ceiling(imp['depth_below_threshold'])} "
-              "grains; the top of the chain is strongly nonlinear", ("unit conversion", "power counting"))
+              None if weak else "eq. 4 holds only below ~"
+              f"{sp.ceiling(imp['depth_below_threshold'])} grains; the top of the chain is "
+              "strongly nonlinear",
+              ("unit conversion", "power counting"))
 
 
 def _fit(c, claims):

@@ -41,7 +41,8 @@ def _claims() -> list[Claim]:
               r"$h^{-\frac{1}{4}(1-\frac{1}{p})}$",
               {"exponent": -R(1, 4) * (1 - 1 / p)}, "statement"))
     add(Claim("abstract:grain-velocity", "text:abstract",
-              r"the power-law for the grain velocity is $h^{-\frac{1}{4}(\frac{1}{3}+\frac{1}{p})}$",
+              r"the power-law for the grain velocity is "
+              r"$h^{-\frac{1}{4}(\frac{1}{3}+\frac{1}{p})}$",
               {"exponent": -R(1, 4) * (R(1, 3) + 1 / p)}, "statement"))
     add(Claim("abstract:phase-velocity", "text:abstract",
               r"the phase velocity power-law $h^{\frac{1}{2}(1-\frac{1}{p})}$",
@@ -78,7 +79,8 @@ def _claims() -> list[Claim]:
               {"delta_n": M.Delta0 - (M.z_next - M.z_n)}, "definition"))
     add(Claim("eq2", "eq:2",
               r"\psi_n=z_n-n\Delta_0+\sum_{l=1}^n\left(\frac{mgl}{\eta}\right)^{1/p},",
-              {"psi_n": M.z(n) - n * M.Delta0 + sp.Sum((M.m * M.g * l / M.eta) ** (1 / p), (l, 1, n)),
+              {"psi_n": M.z(n) - n * M.Delta0
+               + sp.Sum((M.m * M.g * l / M.eta) ** (1 / p), (l, 1, n)),
                "psi_0": 0}))
     add(Claim("text:change-of-variable", "text:after-eq2",
               r"This change of variable makes Eq. (1) into an equation for the linearized "
@@ -142,7 +144,8 @@ def _claims() -> list[Claim]:
               {"u": sp.sqrt(2 / (sp.pi * M.theta)) * h ** (M.xi - M.gamma / 2)
                * sp.exp(sp.I * (M.theta * h**M.gamma - sp.pi / 2 * M.nu - sp.pi / 4))}))
     add(Claim("eq9", "eq:9",
-              r"\psi_\zeta(h,t)\sim h^{\xi-\frac{\gamma}{2}}e^{i\left[\frac{\zeta}{\gamma}h^\gamma-c_1"
+              r"\psi_\zeta(h,t)\sim h^{\xi-\frac{\gamma}{2}}"
+              r"e^{i\left[\frac{\zeta}{\gamma}h^\gamma-c_1"
               "\n" r"a^{\frac{1}{2p}-\frac{1}{2}}\zeta t\right]}",
               {"psi": h ** (M.xi - M.gamma / 2) * sp.exp(sp.I * (
                   M.zeta / M.gamma * h**M.gamma

@@ -41,7 +41,8 @@ SYMBOLS = {
     M.rho: si(mass / length), M.tau_1: si(force), M.c_1: si(velocity),
     M.z_prev: LENGTH, M.z_n: LENGTH, M.z_next: LENGTH,
     M.psi_prev: LENGTH, M.psi_n: LENGTH, M.psi_next: LENGTH,
-    M.psi_ddot: si(acceleration), M.z_ddot: si(acceleration), M.delta_n: LENGTH, M.omega: si(1 / time), M.v_ph: si(velocity),
+    M.psi_ddot: si(acceleration), M.z_ddot: si(acceleration), M.delta_n: LENGTH,
+    M.omega: si(1 / time), M.v_ph: si(velocity),
     # [HJK eq. 6]: zeta^2 / h^(1-1/p) has the dimension of 1/h^2
     M.zeta: si(sp.S(1), -(1 + 1 / M.p) / 2),
     M.theta: si(sp.S(1), -(1 + 1 / M.p) / 2),
@@ -119,7 +120,7 @@ def dimension_of(expr, symbols: dict | None = None, functions: dict | None = Non
 
 def check_relation(lhs, rhs, symbols: dict | None = None,
                    functions: dict | None = None) -> tuple[bool, str]:
-    """Dimensional consistency of ``lhs = rhs``: (consistent, evidence)  [rule: dimensional analysis]."""
+    """Dimensional consistency of ``lhs = rhs``: (consistent, evidence) (dimensional analysis)."""
     try:
         d_l = dimension_of(lhs, symbols, functions)
         d_r = dimension_of(rhs, symbols, functions)

@@ -18,7 +18,7 @@ EPS = sp.Symbol("epsilon", positive=True)  # bookkeeping for the order of small 
 
 
 def force_constant(load_count: sp.Expr) -> sp.Expr:
-    """``d(eta delta^p)/d delta`` at the static overlap of a contact with load ``load_count m g``."""
+    """Force constant ``d(eta delta^p)/d delta`` at rest, load ``load_count m g`` [HJK eq. 3]."""
     d = sp.Symbol("delta", positive=True)
     return simplify_positive(sp.diff(M.contact_force(d), d).subs(d, M.static_overlap(load_count)))
 
@@ -87,4 +87,5 @@ def nonlinearity_vanishes_for() -> sp.Set:
     """The p for which [HJK eq. 1] is exactly linear in the strains (second derivative zero)."""
     d = sp.Symbol("delta", positive=True)
     second = sp.diff(M.contact_force(d), d, 2)
-    return sp.solveset(sp.simplify(second / (M.eta * d ** (M.p - 2))), M.p, sp.Interval.open(0, sp.oo))
+    coefficient = sp.simplify(second / (M.eta * d ** (M.p - 2)))
+    return sp.solveset(coefficient, M.p, sp.Interval.open(0, sp.oo))

@@ -70,7 +70,7 @@ def static_overlap(load_count: sp.Expr) -> sp.Expr:
 
 
 def bond_above_load(grain: sp.Expr, convention: str = "free-top") -> sp.Expr:
-    """Weights carried by the bond above ``grain``: n-1 (free top) or n (the chain of [HJK eq. 3])."""
+    """Weights carried by the bond above ``grain``: n-1 (free top) or n ([HJK eq. 3])."""
     if convention == "free-top":
         return grain - 1
     if convention == "eq3":

@@ -97,7 +97,7 @@ def implied_modulus(asserted_units: dict, asserted_grain: dict, eta_value: sp.Ex
 
 
 def strain_ratio() -> sp.Expr:
-    """Bond strain over static overlap for grain velocity v at contact n: ``v sqrt(m/mu_n)/delta_n``.
+    """Bond strain over static overlap at contact n for grain velocity v: v sqrt(m/mu_n)/delta_n.
 
     A linear wave of grain velocity v carries the strain v / c with c = sqrt(mu_n/m) grains per
     unit time; the small-oscillation condition [HJK eq. 4] asks for this ratio to be << 1.
