@@ -1,6 +1,7 @@
 """Reduction of the normal-mode equation [HJK eq. 6] to Bessel's equation [HJK eq. 7].
 
-Rule (A&S 9.1.52, DLMF 10.13.5 in other letters): ``w = x^xi C_nu(theta x^gamma)`` solves
+Rule (the generalized Bessel equation, DLMF section 10.13 / A&S 9.1.51-53, in other letters):
+``w = x^xi C_nu(theta x^gamma)`` solves
 ``w'' + (1 - 2 xi)/x w' + ((theta gamma x^(gamma-1))^2 + (xi^2 - nu^2 gamma^2)/x^2) w = 0``
 for any cylinder function ``C_nu``.  ``match_bessel`` reads xi, gamma, theta, nu off the
 coefficients; ``bessel_residual`` substitutes a candidate solution directly, reducing the second

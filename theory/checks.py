@@ -22,7 +22,14 @@ from theory.bessel import (
 )
 from theory.continuum import asserted_psi_tt, continuum_limit, string_speed
 from theory.derivation import exponent_of, limit_positive, simplify_positive, vanishes
-from theory.dimensions import DIMENSIONLESS, MU_PROFILE, check_relation, dimension_of
+from theory.dimensions import (
+    DIMENSIONLESS,
+    MU_PROFILE,
+    DimensionError,
+    check_relation,
+    dimension_of,
+    format_dimension,
+)
 from theory.exponents import lattice_dispersion_exponents, mode_chain, paper_exponents
 from theory.grain_velocity import (
     frequency_relation,
@@ -64,8 +71,10 @@ def _same(a, b) -> bool:
 
 
 def _fmt(e) -> str:
-    e = sp.sympify(e)
-    return sp.sstr(sp.factor(e) if e.is_rational_function() and sp.count_ops(e) < 30 else e)
+    e = sp.powsimp(sp.sympify(e), force=True)
+    only_p = e.free_symbols <= {p}
+    return sp.sstr(sp.factor(e) if only_p and e.is_rational_function() and sp.count_ops(e) < 30
+                   else e)
 
 
 def _dims(lhs, rhs, functions=None) -> str:
@@ -110,10 +119,12 @@ def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extr
     """Verdict for an exponent the paper obtains by its exponent algebra [HJK eqs. 15-18]."""
     domain = _agreement_domain(asserted, name)
     beta_ok = _beta_relation_is_dominant()[0]
-    regime = domain != M.P_DOMAIN
-    verdict = decide(exact=algebra_ok and not domain.is_empty, regime=regime or not beta_ok)
-    if not algebra_ok:
+    if not algebra_ok or domain.is_empty:
         verdict = "fails"
+    elif domain == M.P_DOMAIN:  # right everywhere: as derived, or after a corrected derivation
+        verdict = decide(beta_ok, corrected=True)
+    else:
+        verdict = decide(True, regime=True)
     lat = lattice_dispersion_exponents()[name]
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
@@ -352,7 +363,7 @@ def _eq6(c, claims):
     return _v(c, decide(ok), f"normal mode in the continuum chain, divided by mu(h), minus eq. 6: "
               f"{how}; u' coefficient {_fmt(co[chr(117) + chr(39)])}",
               rules=("separate variables", "substitute"),
-              dims=_dims(c.asserted["lhs"], 0 * M.u(h)))
+              dims=_argument_dims(c.asserted["lhs"], "all terms of one dimension"))
 
 
 # --- Bessel and Hankel ---------------------------------------------------------------------
@@ -374,11 +385,21 @@ def _eq7(c, claims):
     solves = res == 0 or vanishes(res)[0]
     outgoing = kind == 1
     verdict = decide(solves and outgoing, corrected=solves)
+    dims = _argument_dims(c.asserted["u"].subs(vals))
     return _v(c, verdict, f"h^xi C_nu(theta h^gamma) in eq. 6, C'' reduced by Bessel's equation "
-              f"(A&S 9.1.52): residual {sp.sstr(res)}; H^({kind}) with exp(-i omega t) travels "
+              f"(DLMF 10.13): residual {sp.sstr(res)}; H^({kind}) with exp(-i omega t) travels "
               f"{'down (+h)' if outgoing else 'up'}",
               None if outgoing or not solves else "H^(1) for the wave travelling to +h",
-              ("match to Bessel's equation", "substitute"))
+              ("match to Bessel's equation", "substitute"), dims)
+
+
+def _argument_dims(expr, what: str = "arguments of exp and H dimensionless") -> str:
+    """Dimensional check of an expression (sums of like terms, pure-number arguments)."""
+    try:
+        d = dimension_of(expr)
+    except DimensionError as exc:
+        return f"inconsistent: {exc}"
+    return f"consistent ({what}) [{format_dimension(d)}]"
 
 
 def _param(c, key, derived):
@@ -430,7 +451,7 @@ def _eq8(c, claims):
     rule_ok = err < 1e-3  # first correction |4 nu^2 - 1|/(8 z) <= 2.5e-4 at z = 500
     return _v(c, decide(ok and rule_ok), f"eq. 8 / (h^xi times DLMF 10.17.5) - 1: {how}; rule "
               f"checked at z = 500 for nu = 1/(1+p), p = 1..10: max rel. error {err:.2e}",
-              rules=("asymptotic expansion",))
+              rules=("asymptotic expansion",), dims=_argument_dims(c.asserted["u"].subs(sub)))
 
 
 @check("eq9")
@@ -442,7 +463,8 @@ def _eq9(c, claims):
     const_t = _same(sp.diff(lr, M.t), 0)
     return _v(c, decide(const_h and const_t), f"eq. 9 / (u of eq. 8 times exp(-i Omega t)) is "
               f"{'independent' if const_h and const_t else 'not independent'} of h and t "
-              f"(ratio {_fmt(ratio)})", rules=("substitute",))
+              f"(ratio {_fmt(ratio)})", rules=("substitute",),
+              dims=_argument_dims(c.asserted["psi"].subs(sub)))
 
 
 @check("eq10")
@@ -490,10 +512,15 @@ def _eq12(c, claims):
     const_ok = not ({h, M.t} & const.free_symbols)
     ok = const_ok and vanishes(cont.result - const * rhs)[0] and lhs == sp.Derivative(
         M.psi(h, M.t), (M.t, 2))
+    consistent, dim_ev = check_relation(c.asserted["lhs"], c.asserted["rhs"],
+                                        functions={"mu": MU_PROFILE})
+    restored, _ = check_relation(c.asserted["lhs"], const * c.asserted["rhs"],
+                                 functions={"mu": MU_PROFILE})
     return _v(c, decide(ok), f"eq. 5 with v = psi_t is eq. 12 times {_fmt(const)}, "
               f"{'a constant' if const_ok else 'not constant'} (set to 1 by the paper)",
               rules=("substitute",),
-              dims="constant factor dropped by the paper")
+              dims=f"{dim_ev}; with the dropped factor: "
+                   f"{'consistent' if restored else 'inconsistent'}")
 
 
 @check("eq13")
@@ -650,12 +677,15 @@ def _chain_length(c, claims):
     eta_val = claims["text:elastic-constant"].asserted["eta"].subs(p, M.HERTZ_P)
     N = c.asserted["N"]
     d_N = sp.N((N / eta_val) ** (1 / M.HERTZ_P), 4)  # m = g = 1 in program units
+    # long-wave speed a sqrt(mu_N/m) at the bottom (text after [HJK eq. 5]), m = g = 1
+    mu_N = force_constant(N).subs({M.p: M.HERTZ_P, M.m: 1, M.g: 1, M.eta: eta_val})
+    speed = sp.N(grain["diameter"] * sp.sqrt(mu_N) * units["length_m"] / units["time_s"], 3)
     size_mm = sp.N(dens["diameter_m"] * 1000, 3)
     d_um = sp.N(d_N * units["length_m"] * 1e6, 3)
     strain = sp.N(d_N / grain["diameter"], 3)
     return _v(c, "not-checkable", f"a parameter: {N} grains of {size_mm} mm "
               f"= {sp.N(N * dens['diameter_m'], 3)} m; bottom overlap (p=3/2) {d_N} program units "
-              f"= {d_um} um, strain {strain}",
+              f"= {d_um} um, strain {strain}; sound speed there {speed} m/s",
               rules=("unit conversion",))
 
 
@@ -782,9 +812,10 @@ def _fig3(c, claims, p_values):
                         for o in ("displacement", "grain_velocity")} for q in p_values}
     req = {"observables": list(c.asserted["observables"]), "p_values": [float(q) for q in p_values],
            "v_i": 0.1, "N": 2000, "theory": "paper", "alternative": "lattice-dispersion"}
-    return _v(c, "needs-numerics", "decided by simulated sweeps over p; lattice dispersion minus "
-              "paper exponent (displacement, grain velocity): " + ", ".join(
-                  f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items()),
+    return _v(c, "needs-numerics", "lattice-dispersion minus paper grain-velocity exponent: "
+              + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items())
+              + "; displacement: " + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values())
+              + "; decided by simulated sweeps over p (harness)",
               rules=("compare",), numeric=req)
 
 

@@ -40,9 +40,16 @@ class Verdict:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
 
     @property
-    def summary_line(self) -> str:
-        """The first sentence of the evidence, for the table."""
-        return self.evidence.split("; ")[0]
+    def summary_line(self, width: int = 160) -> str:
+        """The evidence, cut to ``width`` characters at a clause boundary, for the table."""
+        if len(self.evidence) <= width:
+            return self.evidence
+        clauses, out = self.evidence.split("; "), ""
+        for clause in clauses:
+            if out and len(out) + len(clause) + 2 > width:
+                break
+            out = f"{out}; {clause}" if out else clause
+        return out[:width]
 
 
 def decide(exact: bool, corrected: bool = False, regime: bool = False) -> str:
