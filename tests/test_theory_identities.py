@@ -11,6 +11,7 @@ from theory import model as M
 from theory.bessel import bessel_residual, eq6_coefficients, match_bessel
 from theory.claims import by_id
 from theory.exponents import lattice_dispersion_exponents, paper_exponents
+from theory.grain_velocity import power_counting
 from theory.linearization import change_of_variable, force_constant
 
 P = st.fractions(min_value=1, max_value=10, max_denominator=60).map(
@@ -21,7 +22,8 @@ E = paper_exponents()
 
 
 def at(expr, q):
-    return sp.nsimplify(sp.sympify(expr).subs(M.p, q))
+    """Exact value at rational p = q."""
+    return sp.simplify(sp.sympify(expr).subs(M.p, q))
 
 
 @given(P)
@@ -74,3 +76,22 @@ def test_change_of_variable_increment(q, j):
     assert fixed == 0
     assert sp.N(free, 30) > 0  # the paper's sum leaves delta_n - delta_(n-1) at rest
 
+
+
+@given(P)
+def test_normal_mode_coefficients_and_phase_velocity(q):
+    co = eq6_coefficients(CLAIMS)
+    assert sp.simplify(co["u'"].subs(M.p, q) - (1 - 1 / q) / M.h) == 0
+    assert sp.simplify(co["u"].subs(M.p, q) * M.h ** (1 - 1 / q) - M.zeta**2) == 0
+    assert at(E["displacement"], q) == -(1 - 1 / q) / 4
+
+
+TERMS = [power_counting(E["displacement"], 1 - 1 / M.p, E["phase_velocity"], k_def).terms
+         for k_def in (M.v_ph / M.omega, M.omega / M.v_ph)]
+
+
+@given(P)
+def test_k_squared_term_dominates_at_the_papers_alpha(q):
+    for terms in TERMS:
+        at_alpha = {k: at(v.subs(M.alpha, E["frequency"]), q) for k, v in terms.items()}
+        assert at_alpha["k k"] > at_alpha["k/h"] > at_alpha["1/h^2"]

@@ -297,9 +297,11 @@ def _eq4(c, claims):
     scale = c.asserted["scale"]
     q_eq3 = simplify_positive(scale / M.static_overlap(n))
     q_free = simplify_positive(scale / M.static_overlap(n - 1))
-    lim = limit_positive(q_free, n)
-    worst = sp.Max(*[q_free.subs({n: 2, p: q}) for q in P_SAMPLES])
-    ok = _same(q_eq3, 1) and lim == 1
+    same_scale = _same(q_eq3, 1)
+    # the free-top comparison only matters when the asserted scale is the bond's overlap
+    lim = limit_positive(q_free, n) if same_scale else sp.nan
+    worst = sp.Max(*[q_free.subs({n: 2, p: q}) for q in P_SAMPLES]) if same_scale else sp.nan
+    ok = same_scale and lim == 1
     ratio = second_to_first_ratio(n)
     return _v(c, decide(ok), f"|2nd/1st order| of eta(delta - e)^p = |{_fmt(ratio)}| e; asserted "
               f"scale / overlap of the bond: {_fmt(q_eq3)} (eq. 3 loads), free top -> {lim}, "
