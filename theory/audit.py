@@ -55,8 +55,8 @@ def _apply_numeric(verdict: Verdict, result: dict) -> Verdict:
     else:
         ok, ev = judge_numeric(verdict.numeric_check, result)
     return Verdict(verdict.claim_id, "holds" if ok else "fails", f"{ev}; {verdict.evidence}",
-                   verdict.correction, verdict.rules + ("numerics",) if False else verdict.rules,
-                   verdict.dimensions, verdict.numeric_check)
+                   verdict.correction, verdict.rules + ("compare",), verdict.dimensions,
+                   verdict.numeric_check)
 
 
 def run_audit(numeric_results: dict | None = None, claims=None) -> Audit:

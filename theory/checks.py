@@ -51,6 +51,8 @@ from theory.verdict import Verdict, decide
 
 p, n, h = M.p, M.n, M.h
 P_SAMPLES = [sp.Rational(k, 4) for k in range(4, 41)]  # p = 1, 5/4, ..., 10
+# "<<" of [HJK eq. 4] read as: strain at most a tenth of the static overlap
+WEAK_RATIO = sp.Rational(1, 10)
 CHECKS: dict = {}
 
 
@@ -752,15 +754,15 @@ def _eq19(c, claims):
 def _weak(c, claims):
     eta_val = claims["text:elastic-constant"].asserted["eta"]
     beta = _exp("grain_velocity").subs(p, M.HERTZ_P)
-    imp = impulse_strength(c.asserted["v_i"], eta_val, beta, c.asserted["weak_ratio"])
-    weak = imp["ratio_top"] <= c.asserted["weak_ratio"]
+    imp = impulse_strength(c.asserted["v_i"], eta_val, beta, WEAK_RATIO)
+    weak = imp["ratio_top"] <= WEAK_RATIO
     decays = imp["decay_exponent"] < 0
     units = claims["text:units-g"].asserted
     v_si = sp.N(c.asserted["v_i"] * units["length_m"] / units["time_s"], 3)
     verdict = decide(weak) if weak else ("regime-limited" if decays else "fails")
     return _v(c, verdict, f"strain/overlap v/sqrt(p n g delta_n) at the top contact (p=3/2): "
-              f"{imp['ratio_top']} > {c.asserted['weak_ratio']}; it falls as "
-              f"n^({imp['decay_exponent']}) below {c.asserted['weak_ratio']} for n > "
+              f"{imp['ratio_top']} {'<=' if weak else '>'} {WEAK_RATIO}; it falls as "
+              f"n^({imp['decay_exponent']}) below {WEAK_RATIO} for n > "
               f"{imp['depth_below_threshold']}; v_i = {v_si} m/s",
               None if weak else "eq. 4 holds only below ~"
               f"{sp.ceiling(imp['depth_below_threshold'])} grains; the top of the chain is "
@@ -790,7 +792,7 @@ def _agreement(c, claims):
         a = claims[cid].asserted
         zs[a["observable"]] = z_score(a["observable"], a["value"], a["err"], c.asserted["p"])[1]
     worst = max(abs(z) for z in zs.values())
-    ok = worst <= c.asserted["max_abs_z"]
+    ok = worst <= Z_AGREEMENT
     chi2 = sum(z**2 for z in zs.values())
     return _v(c, decide(ok), "z = (fit - theory)/err: " + ", ".join(
         f"{k} {sp.N(z, 3)}" for k, z in zs.items()) + f"; chi^2 = {sp.N(chi2, 3)} for 4; "
@@ -814,11 +816,20 @@ def _fig3(c, claims, p_values):
                         for o in ("displacement", "grain_velocity")} for q in p_values}
     req = {"observables": list(c.asserted["observables"]), "p_values": [float(q) for q in p_values],
            "v_i": 0.1, "N": 2000, "theory": "paper", "alternative": "lattice-dispersion"}
-    return _v(c, "needs-numerics", "lattice-dispersion minus paper grain-velocity exponent: "
+    differ = sorted({name for q in p_values for name in _names_differ(q)})
+    return _v(c, "needs-numerics", "lattice dispersion differs from the paper in "
+              f"{differ or 'none'} at these p; lattice-dispersion minus paper grain-velocity "
+              "exponent: "
               + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items())
               + "; displacement: " + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values())
               + "; decided by simulated sweeps over p (harness)",
               rules=("compare",), numeric=req)
+
+
+def _names_differ(q) -> list[str]:
+    """Exponents where the lattice-dispersion set differs from the paper's at p = q."""
+    lat, pap = lattice_dispersion_exponents(), paper_exponents()
+    return [k for k in pap if lat[k].subs(p, q) - pap[k].subs(p, q) != 0]
 
 
 @check("text:fig3-fit")

@@ -218,7 +218,7 @@ def _claims() -> list[Claim]:
                "contact_above_grain": n + 1}))
     add(Claim("text:weak-impulse", "text:simulation",
               r"we choose a rather weak initial impulse $v_i=0.1$ in our program units",
-              {"v_i": R(1, 10), "weak_ratio": R(1, 10)}, "parameter"))
+              {"v_i": R(1, 10)}, "parameter"))
     fits = (("text:fit-displacement", "A_max", r"$A_{max}(h)\propto h^{-0.0835\pm0.0003}$",
              "-0.0835", "0.0003"),
             ("text:fit-grain-velocity", "v_max", r"$v_{max}(h)\propto h^{-0.2500\pm0.0001}$",
@@ -232,7 +232,7 @@ def _claims() -> list[Claim]:
     add(Claim("text:fit-agreement", "text:simulation-results",
               r"These values are in good agreement with " "\n"
               r"theoretical predictions for the Hertzian $p=3/2$.",
-              {"p": M.HERTZ_P, "max_abs_z": 2}, "statement"))
+              {"p": M.HERTZ_P}, "statement"))
     add(Claim("text:fig2-caption", "text:figure-captions",
               r"Slopes of the straight lines are $-0.0835$ (displacement) and $-0.250$ (velocity)",
               {"A_max": R("-0.0835"), "v_max": R("-0.250")}, "statement"))

@@ -39,9 +39,12 @@ class Verdict:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
 
+    SUMMARY_WIDTH = 160
+
     @property
-    def summary_line(self, width: int = 160) -> str:
-        """The evidence, cut to ``width`` characters at a clause boundary, for the table."""
+    def summary_line(self) -> str:
+        """The evidence, cut to ``SUMMARY_WIDTH`` characters at a clause boundary (table)."""
+        width = self.SUMMARY_WIDTH
         if len(self.evidence) <= width:
             return self.evidence
         clauses, out = self.evidence.split("; "), ""
