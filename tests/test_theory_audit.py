@@ -38,10 +38,10 @@ def test_needs_numerics_carry_a_request(audit):
             assert v.numeric_check
 
 
-@pytest.mark.slow
 def test_numeric_results_decide():
+    fits = [c for c in CLAIMS if c.id in ("text:fit-displacement", "text:fit-period")]
     out = run_audit({"text:fit-displacement": {"value": -0.0834, "err": 0.0002},
-                     "text:fit-period": {"value": 0.30, "err": 0.001}})
+                     "text:fit-period": {"value": 0.30, "err": 0.001}}, claims=fits)
     by = {v.claim_id: v.verdict for v in out.verdicts}
     assert by["text:fit-displacement"] == "holds" and by["text:fit-period"] == "fails"
 

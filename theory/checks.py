@@ -101,20 +101,43 @@ def _exp(name: str) -> sp.Expr:
     return paper_exponents()[name]
 
 
-def _agreement_domain(asserted: sp.Expr, name: str):
-    """The part of P_DOMAIN where the lattice-dispersion exponent equals ``asserted``."""
+@lru_cache(maxsize=8)
+def _lattice_pieces(name: str) -> tuple[tuple[sp.Expr, sp.Set], ...]:
+    """(exponent, region of P_DOMAIN) for each branch of the lattice-dispersion exponent."""
     lat = lattice_dispersion_exponents()[name]
     pieces = lat.args if isinstance(lat, sp.Piecewise) else ((lat, True),)
-    domain = sp.S.EmptySet
-    covered = sp.S.EmptySet
+    out, covered = [], sp.S.EmptySet
     for expr, cond in pieces:
         region = (M.P_DOMAIN if cond is sp.true else
                   sp.solveset(cond, p, sp.Interval.open(0, sp.oo)).intersect(M.P_DOMAIN))
         region = region - covered
         covered = covered | region
+        out.append((expr, region))
+    return tuple(out)
+
+
+def _agreement_domain(asserted: sp.Expr, name: str):
+    """The part of P_DOMAIN where the lattice-dispersion exponent equals ``asserted``."""
+    domain = sp.S.EmptySet
+    for expr, region in _lattice_pieces(name):
         if _same(expr, asserted):
             domain = domain | region
     return domain
+
+
+def _set(s: sp.Set) -> str:
+    """An interval as [a, b) etc."""
+    if isinstance(s, sp.Interval):
+        return (f"{'(' if s.left_open else '['}{s.start}, {s.end}"
+                f"{')' if s.right_open else ']'}")
+    return sp.sstr(s)
+
+
+def _elsewhere(asserted: sp.Expr, name: str) -> str:
+    """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
+    return "; ".join(f"p in {_set(region)}: h^({_fmt(expr)})"
+                     for expr, region in _lattice_pieces(name)
+                     if not region.is_empty and not _same(expr, asserted))
 
 
 def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extra=""):
@@ -127,11 +150,10 @@ def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extr
         verdict = decide(beta_ok, corrected=True)
     else:
         verdict = decide(True, regime=True)
-    lat = lattice_dispersion_exponents()[name]
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
-          f"lattice-dispersion re-derivation gives {sp.sstr(lat)}, equal on p in {domain}{extra}")
-    corr = None if domain == M.P_DOMAIN else f"for p outside {domain}: h^({sp.sstr(lat)})"
+          f"lattice-dispersion re-derivation agrees on p in {_set(domain)}{extra}")
+    corr = None if domain == M.P_DOMAIN else f"lattice dispersion: {_elsewhere(asserted, name)}"
     return _v(claim, verdict, ev, corr, ("solve a linear system", "power counting"),
               numeric=numeric)
 
@@ -666,8 +688,8 @@ def _lambda_p(c, claims):
     domain = _agreement_domain(_exp("wavelength"), "wavelength")
     regime = domain != M.P_DOMAIN
     return _v(c, decide(ok, regime=regime), f"d/dp of the eq. 18 exponent = {paper}; lattice "
-              f"dispersion: independent of p only on {domain}",
-              f"lambda ~ h^({sp.sstr(lattice_dispersion_exponents()['wavelength'])})"
+              f"dispersion: independent of p only on {_set(domain)}",
+              f"lattice dispersion: {_elsewhere(_exp('wavelength'), 'wavelength')}"
               if regime else None, ("differentiate",))
 
 
@@ -774,9 +796,11 @@ def _fit(c, claims):
     a = c.asserted
     theory, z = z_score(a["observable"], a["value"], a["err"], a["p"])
     req = numeric_check(a)
-    return _v(c, "needs-numerics", f"theory at p=3/2: {sp.N(theory, 4)} ({sp.sstr(theory)}); "
-              f"paper's fit {float(a['value'])}±{float(a['err'])}: z = {sp.N(z, 3)}; the harness "
-              "must reproduce the fit", rules=("statistics",), numeric=req)
+    digits = int(-sp.floor(sp.log(a["err"], 10)))  # as quoted: the error's last decimal
+    return _v(c, "needs-numerics", f"theory at p=3/2: {sp.sstr(theory)} = {sp.N(theory, 4)}, "
+              f"paper's fit {float(a['value']):.{digits}f}±{float(a['err']):.{digits}f}: "
+              f"z = {sp.N(z, 3)}; the harness must reproduce the fit", rules=("statistics",),
+              numeric=req)
 
 
 for _cid in ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",

@@ -64,8 +64,13 @@ def tidy(expr: sp.Expr) -> sp.Expr:
 
 def simplify_positive(expr: sp.Expr) -> sp.Expr:
     """Simplify for positive symbols: split and merge powers, then simplify."""
-    expr = sp.expand_power_base(sp.sympify(expr), force=True)
-    expr = sp.powsimp(sp.powdenest(expr, force=True), force=True)
+    expr = sp.sympify(expr)
+    if expr.is_Atom:
+        return expr
+    light = sp.expand(sp.powsimp(sp.expand_power_base(expr, force=True), force=True))
+    if light == 0:
+        return light
+    expr = tidy(expr)
     if expr.is_number or not expr.free_symbols:
         return sp.nsimplify(expr) if expr.is_Float else sp.simplify(expr)
     quick = sp.factor_terms(sp.expand(expr))
@@ -116,7 +121,7 @@ def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, 
     numeric verdict is reported where sympy cannot decide.
     """
     expr = sp.sympify(expr)
-    quick = sp.expand(tidy(expr))
+    quick = sp.expand(sp.powsimp(sp.expand_power_base(expr, force=True), force=True))
     if quick == 0:
         return True, "symbolically zero"
     if not quick.free_symbols:
