@@ -53,3 +53,12 @@ def test_cli_json(capsys):
     assert main(["audit", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert len(doc["claims"]) == len(CLAIMS)
+
+
+@pytest.mark.slow
+def test_cli_table(capsys):
+    from granaudit.cli import main
+
+    assert main(["audit"]) == 0
+    out = capsys.readouterr().out
+    assert "eq19" in out and "needs-numerics" in out

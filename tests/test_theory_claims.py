@@ -148,3 +148,10 @@ def test_ansatz_phase_correction_follows_transcription():
     fixed = check_claim(_mutate("eq14", "phase", sp.I * M.k * h - sp.I * M.omega * t
                                 + sp.I * M.phi))
     assert as_printed.correction is not None and fixed.correction is None
+
+
+def test_no_verdict_is_transcribed():
+    from theory.verdict import VERDICTS
+
+    source = (Path(__file__).resolve().parents[1] / "theory" / "claims.py").read_text()
+    assert not [v for v in VERDICTS if f'"{v}"' in source]

@@ -305,7 +305,8 @@ def _mu_n(c, claims):
     ratio = simplify_positive(force_constant(n) / force_constant(1))
     ok = _same(c.asserted["mu_n"] / M.mu_1, ratio)
     return _v(c, decide(ok), f"k(n m g)/k(m g) = {_fmt(ratio)} for k = d(eta delta^p)/d delta at "
-              "rest (contact n, load n m g)", rules=("expand to first order",))
+              "rest (contact n, load n m g)", rules=("expand to first order",),
+              dims=_dims(M.mu_1, c.asserted["mu_n"]))
 
 
 @check("text:mu_1")
@@ -455,7 +456,8 @@ def _theta(c, claims):
     v = match_bessel(eq6_coefficients(claims)).values
     ok = _same(c.asserted["theta"].subs(M.gamma, v["gamma"]), v["theta"])
     return _v(c, decide(ok), f"(theta gamma)^2 = zeta^2: theta = {_fmt(v['theta'])}",
-              rules=("match to Bessel's equation",))
+              rules=("match to Bessel's equation",),
+              dims=_dims(M.theta, c.asserted["theta"].subs(M.gamma, v["gamma"])))
 
 
 @check("text:nu")
