@@ -49,3 +49,12 @@ def test_bad_input():
     with pytest.raises(ValueError):
         lambdify_exponent(M.p + M.h)
     assert isinstance(lattice_dispersion_exponents()["period"], sp.Piecewise)
+
+
+def test_theory_never_imports_numpy():
+    from pathlib import Path
+
+    theory = Path(__file__).resolve().parents[1] / "theory"
+    offenders = [f.name for f in theory.glob("*.py")
+                 if "import numpy" in f.read_text() or "from numpy" in f.read_text()]
+    assert not offenders
