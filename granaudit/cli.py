@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 
 SUBCOMMANDS = {
@@ -44,15 +45,32 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum, frame):
+    """SIGTERM takes the same clean path as Ctrl-C: caches and outputs stay consistent."""
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
+    from numerics.trajectory import NumericalFailure
+
     argv = sys.argv[1:] if argv is None else list(argv)
     command = next((a for a in argv if a in SUBCOMMANDS), None)
     args = build_parser(command).parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         return args._run(args)
     except (ValueError, TypeError) as exc:
-        print(f"granaudit {args.command}: error: {exc}", file=sys.stderr)
+        print(f"granaudit {args.command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
+    except NumericalFailure as exc:
+        print(f"granaudit {args.command}: failed: {_one_line(exc)}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print(f"granaudit {args.command}: interrupted", file=sys.stderr)
         return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _one_line(exc: Exception) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__

@@ -20,6 +20,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+P_RANGE = (0.5, 20.0)  # contact exponents supported (the paper's are 1 <= p <= 6)
+V_I_MAX = 1e3  # |v_i|: 1 already opens contacts; beyond 1e3 the chain flies apart
+
 
 def _finite_positive(name: str, value: float) -> None:
     if not isinstance(value, (int, float)) or isinstance(value, bool):
@@ -51,18 +54,25 @@ class Scene:
     t_end: float | None = None
     bottom: str = field(default="wall")
     window: bool = True  # integrate only the grains the front has reached (exact)
+    energy_tol: float = 1e-2  # relative energy drift beyond which the run has failed
+    # relative trajectory error to meet (numerics/frontier.py); None: the integrator's own
+    # registered step.  With integrator "auto" the plan also picks the integrator.
+    accuracy: float | None = None
 
     def __post_init__(self) -> None:
         for name in ("p", "b", "m", "g", "diameter"):
             _finite_positive(name, getattr(self, name))
+        if not P_RANGE[0] <= self.p <= P_RANGE[1]:
+            raise ValueError(f"p must be in [{P_RANGE[0]:g}, {P_RANGE[1]:g}], got {self.p!r}")
         if not isinstance(self.N, int) or isinstance(self.N, bool) or self.N < 2:
             raise ValueError(f"N must be an integer >= 2, got {self.N!r}")
-        if not isinstance(self.v_i, (int, float)) or not math.isfinite(self.v_i):
-            raise ValueError(f"v_i must be a finite number, got {self.v_i!r}")
+        if not isinstance(self.v_i, (int, float)) or not abs(self.v_i) <= V_I_MAX:
+            raise ValueError(f"v_i must be a number with |v_i| <= {V_I_MAX:g}, got {self.v_i!r}")
         if self.dt is not None:
             _finite_positive("dt", self.dt)
         if self.t_end is not None:
             _finite_positive("t_end", self.t_end)
+        _finite_positive("energy_tol", self.energy_tol)
         if self.bottom != "wall":
             raise ValueError(f"bottom must be 'wall' (the last grain rests on a fixed wall), "
                              f"got {self.bottom!r}")
@@ -70,9 +80,14 @@ class Scene:
         self._check_snapshots()
         from numerics.integrators import INTEGRATORS
 
-        if self.integrator not in INTEGRATORS:
-            raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, "
-                             f"got {self.integrator!r}")
+        if self.accuracy is not None:
+            _finite_positive("accuracy", self.accuracy)
+            if not self.accuracy < 1:
+                raise ValueError(f"accuracy must be < 1 (a relative error), got {self.accuracy!r}")
+        if self.integrator not in INTEGRATORS and not (self.integrator == "auto"
+                                                       and self.accuracy is not None):
+            raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)} "
+                             f"(or 'auto' with an accuracy), got {self.integrator!r}")
 
     def _check_record(self) -> None:
         if self.record is None:

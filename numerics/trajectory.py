@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import DOP853
 
-from numerics import chain, kernels
+from numerics import budget, chain, kernels
 from numerics.chain import ContactLaw
 from numerics.integrators import INTEGRATORS, Integrator
 from numerics.plan import Plan, make_plan
@@ -19,6 +19,27 @@ CHUNK_ROWS = 2000  # samples per compiled call: progress and Ctrl-C between call
 DOP853_ATOL_REL = 1e-14  # absolute tolerance per unit |v_i| (u ~ v_i/omega, v ~ v_i)
 
 Progress = Callable[[int, int], None]
+
+
+class NumericalFailure(RuntimeError):
+    """The integration failed: non-finite values, or energy drift beyond the scene's
+    tolerance (an unstable time step).  Never returned as a number."""
+
+
+def _health(plan: Plan, tol: float, u, v, energy, upto: int) -> None:
+    """Stop early when the state is not finite or the energy has drifted beyond ``tol``."""
+    if not (np.all(np.isfinite(u)) and np.all(np.isfinite(v))):
+        raise NumericalFailure(f"non-finite state in the {plan.integrator} run by t = "
+                               f"{upto * plan.sample_dt:.4g} (dt = {plan.dt:.4g}, "
+                               f"dt omega_max = {plan.dt * plan.omega_max:.3g}: unstable)")
+    e = energy[: upto // plan.energy_every + 1]
+    e0 = e[0]
+    drift = float(np.max(np.abs(e - e0)) / abs(e0)) if e0 != 0 else float(np.max(np.abs(e)))
+    if not drift <= tol:
+        raise NumericalFailure(f"energy drift {drift:.3g} beyond the tolerance {tol:g} in the "
+                               f"{plan.integrator} run by t = {upto * plan.sample_dt:.4g} "
+                               f"(dt = {plan.dt:.4g}, dt omega_max = "
+                               f"{plan.dt * plan.omega_max:.3g})")
 
 
 @dataclass
@@ -76,7 +97,7 @@ def _gear_start(plan: Plan, law: ContactLaw, u: np.ndarray, v: np.ndarray) -> tu
 
 
 def _compiled(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: dict,
-              progress: Progress | None) -> int:
+              progress: Progress | None, tol: float = np.inf) -> int:
     """Integrate with a compiled kernel, CHUNK_ROWS samples per call; returns the work."""
     n = law.load.shape[0]
     u, v = np.zeros(n + 1), np.zeros(n + 1)
@@ -102,6 +123,7 @@ def _compiled(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: 
                                                     np.array(scheme.kick), *args)
             work += done
             row += rows
+            _health(plan, tol, u, gear[0] if gear else v, out["energy"], row - 1)
             if progress:
                 progress(row - 1, plan.samples)
         if stop in plan.snapshot_rows:
@@ -111,7 +133,7 @@ def _compiled(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: 
 
 
 def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
-            progress: Progress | None) -> int:
+            progress: Progress | None, tol: float = np.inf) -> int:
     """scipy's DOP853 over the whole chain; samples from its dense output."""
     n = law.load.shape[0]
     a, q, upad = np.zeros(n + 1), np.zeros(n + 1), np.zeros(n + 1)
@@ -137,7 +159,7 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
         while solver.t < t:
             solver.step()
             if solver.status == "failed":
-                raise FloatingPointError(f"dop853 failed at t = {solver.t:g}")
+                raise NumericalFailure(f"dop853 failed at t = {solver.t:g}: {solver.message}")
         if row > 0:
             y = solver.dense_output()(t)
         upad[:n] = y[:n]
@@ -148,8 +170,10 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
         if row in snaps:
             out["snap_u"].append(y[:n].copy())
             out["snap_v"].append(y[n:].copy())
-        if progress and row % CHUNK_ROWS == 0:
-            progress(row, plan.samples)
+        if row % CHUNK_ROWS == 0:
+            _health(plan, tol, y[:n], y[n:], out["energy"], row)
+            if progress:
+                progress(row, plan.samples)
     return solver.nfev * n
 
 
@@ -173,25 +197,31 @@ def _buffers(plan: Plan) -> dict:
 
 
 def simulate(scene: Scene, progress: Progress | None = None) -> Trajectory:
-    """Integrate [HJK eq. 1] for ``scene`` by its plan; the result is bit-reproducible."""
-    _warm_up()
+    """Integrate [HJK eq. 1] for ``scene`` by its plan; the result is bit-reproducible.
+
+    Refuses (ValueError) a run beyond this machine's limits before it starts
+    (numerics/budget.py); raises NumericalFailure when the integration fails.
+    """
+    budget.check_size(scene)
     plan = make_plan(scene)
+    budget.check(scene, plan)
+    _warm_up()
     law = ContactLaw.of(scene)
     scheme = INTEGRATORS[plan.integrator]
     out = _buffers(plan)
     rows = plan.samples + 1
     start = time.perf_counter()
     if scheme.family == "dop853":
-        work = _dop853(plan, law, scene.v_i, out, progress)
+        work = _dop853(plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = work // scene.N
     else:
-        work = _compiled(scheme, plan, law, scene.v_i, out, progress)
+        work = _compiled(scheme, plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = plan.steps * scheme.stages
     wall = time.perf_counter() - start
     for key in ("u", "v", "a", "energy"):
         if not np.all(np.isfinite(out[key])):
-            raise FloatingPointError(f"non-finite {key} in the {plan.integrator} run "
-                                     f"(dt = {plan.dt:g} too large?)")
+            raise NumericalFailure(f"non-finite {key} in the {plan.integrator} run "
+                                   f"(dt = {plan.dt:g} too large?)")
     snap_rows = np.asarray(plan.snapshot_rows, dtype=float)
     return Trajectory(
         scene=scene, plan=plan, t=np.arange(rows) * plan.sample_dt,

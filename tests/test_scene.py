@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from numerics.scene import Scene
+from numerics.scene import P_RANGE, Scene
 
 
 def test_defaults_are_the_papers_program_units():
@@ -17,7 +17,8 @@ def test_defaults_are_the_papers_program_units():
 
 
 BAD = [
-    ("p", 0.0), ("p", -1.0), ("p", math.nan), ("p", math.inf), ("b", 0.0), ("m", -1.0),
+    ("p", 0.0), ("p", -1.0), ("p", math.nan), ("p", math.inf), ("p", 0.01), ("p", 1e152),
+    ("v_i", 1e300), ("b", 0.0), ("m", -1.0),
     ("g", math.nan), ("diameter", 0.0), ("N", 1), ("N", 2.5), ("N", True), ("v_i", math.nan),
     ("v_i", math.inf), ("dt", -1e-3), ("dt", 0.0), ("dt", math.nan), ("t_end", -1.0),
     ("integrator", "rk4-nope"), ("record", (0,)), ("record", (5, 3)), ("record", (3, 3)),
@@ -35,8 +36,10 @@ def test_bad_field_is_one_clear_value_error(field, value):
 
 
 @given(st.floats(allow_nan=True, allow_infinity=True))
-def test_p_is_accepted_exactly_when_finite_and_positive(p):
-    if math.isfinite(p) and p > 0:
+def test_p_is_accepted_exactly_inside_the_supported_range(p):
+    """p <= 0 is meaningless; p = 0.0078 or 1e152 overflowed eta^(1/p) (found by
+    tests/test_reliability.py), so the range is bounded: P_RANGE."""
+    if P_RANGE[0] <= p <= P_RANGE[1]:
         assert Scene(p=p, N=2).p == p
     else:
         with pytest.raises(ValueError):

@@ -68,6 +68,15 @@ class Cache:
         path.unlink(missing_ok=True)
         return None
 
+    @staticmethod
+    def intact(path: pathlib.Path) -> bool:
+        """Whether the file at ``path`` is a whole entry whose payload matches its checksum."""
+        try:
+            entry = json.loads(path.read_text())
+            return entry["sha256"] == _digest(entry["payload"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return False
+
     def put(self, job: str, payload, **args) -> None:
         self.folder.mkdir(parents=True, exist_ok=True)
         entry = {"key": self.key(job, **args), "args": args, "sha256": _digest(payload),

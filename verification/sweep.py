@@ -9,7 +9,13 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    Executor,
+    ProcessPoolExecutor,
+    ThreadPoolExecutor,
+    wait,
+)
 
 from verification.cache import Cache
 from verification.exponents import compare, measure_exponents, theory_exponents
@@ -17,6 +23,7 @@ from verification.exponents import compare, measure_exponents, theory_exponents
 DEFAULT_P = tuple(1.0 + 5.0 * k / 20 for k in range(21))  # 1 to 6, 21 values
 DEFAULT_VI = (1e-3, 1e-2, 1e-1, 1.0)
 JOB = "exponents"
+POLL_S = 0.2  # the main thread wakes this often, so Ctrl-C and SIGTERM act at once
 
 
 def exponents_job(p: float, v_i: float, N: int) -> dict:
@@ -52,20 +59,26 @@ def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
     own = executor is None and pending
     if own:
         executor = ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1))
+    side = ThreadPoolExecutor(1)  # theory's derivation, while the workers simulate
+    theory_future = side.submit(lambda: {p: theory_exponents(p) for p, _ in grid})
     try:
         futures = {executor.submit(exponents_job, grid[i][0], grid[i][1], N): i
                    for i in pending}
-        theory = {p: theory_exponents(p) for p, _ in grid}  # while the workers simulate
-        for future in as_completed(futures):
-            i = futures[future]
-            result = future.result()
-            if cache:
-                cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
-            results[i] = result
-            done += 1
-            if progress:
-                progress(done, len(grid))
+        waiting = set(futures)
+        while waiting:
+            finished, waiting = wait(waiting, timeout=POLL_S, return_when=FIRST_COMPLETED)
+            for future in sorted(finished, key=futures.get):
+                i = futures[future]
+                result = future.result()
+                if cache:
+                    cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
+                results[i] = result
+                done += 1
+                if progress:
+                    progress(done, len(grid))
+        theory = theory_future.result()
     finally:
+        side.shutdown(wait=False, cancel_futures=True)
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
     return [with_theory(r, theory[p]) for r, (p, _) in zip(results, grid, strict=True)]
