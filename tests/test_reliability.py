@@ -100,6 +100,7 @@ def entries(cache):
     return sorted(cache.glob(f"{JOB}-*.json"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_path, sig):
     grid = "1:3:16"  # long enough that the signal lands mid-sweep
@@ -137,6 +138,7 @@ def strip_timings(doc):
     return doc
 
 
+@pytest.mark.slow
 def test_two_sweeps_sharing_one_cache_corrupt_nothing(tmp_path):
     procs = [subprocess.Popen(sweep_cmd(tmp_path, "--workers", "1"), stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE) for _ in range(2)]
@@ -147,6 +149,7 @@ def test_two_sweeps_sharing_one_cache_corrupt_nothing(tmp_path):
     assert entries(tmp_path) and all(Cache.intact(path) for path in entries(tmp_path))
 
 
+@pytest.mark.slow
 def test_sweep_json_is_bit_identical_for_one_and_two_workers(tmp_path):
     one = subprocess.run(sweep_cmd(tmp_path / "a", "--workers", "1", "--no-cache"),
                          capture_output=True, timeout=300)
