@@ -56,6 +56,18 @@ class Derivation:
         return [s.rule for s in self.steps]
 
 
+def _factored_bases(expr: sp.Expr) -> sp.Expr:
+    """Powers with their polynomial bases factored, so (g m n + g m)^x splits as (g m)^x (n+1)^x."""
+    return expr.replace(lambda e: e.is_Pow and e.base.is_Add and not e.exp.is_Integer,
+                        lambda e: sp.factor(e.base) ** e.exp)
+
+
+def _light(expr: sp.Expr) -> sp.Expr:
+    """Expanded form with powers of positive factors split and merged (cheap)."""
+    expr = sp.expand_power_base(_factored_bases(expr), force=True)
+    return sp.expand(sp.powsimp(expr, force=True))
+
+
 def tidy(expr: sp.Expr) -> sp.Expr:
     """Cheap normal form for positive symbols: split, denest and merge powers."""
     expr = sp.expand_power_base(sp.sympify(expr), force=True)
@@ -67,7 +79,7 @@ def simplify_positive(expr: sp.Expr) -> sp.Expr:
     expr = sp.sympify(expr)
     if expr.is_Atom:
         return expr
-    light = sp.expand(sp.powsimp(sp.expand_power_base(expr, force=True), force=True))
+    light = _light(expr)
     if light == 0:
         return light
     expr = tidy(expr)
@@ -121,7 +133,7 @@ def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, 
     numeric verdict is reported where sympy cannot decide.
     """
     expr = sp.sympify(expr)
-    quick = sp.expand(sp.powsimp(sp.expand_power_base(expr, force=True), force=True))
+    quick = _light(expr)
     if quick == 0:
         return True, "symbolically zero"
     if not quick.free_symbols:
