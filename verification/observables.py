@@ -144,8 +144,7 @@ def leading_lobe(v: np.ndarray, fraction: float = ARRIVAL_FRACTION) -> tuple[int
 
 def _time_readings(traj, sign: float, reflection: np.ndarray) -> dict:
     t = traj.t
-    out = {key: [] for key in [("A_max", r) for r in READINGS["A_max"]]
-           + [("v_max", r) for r in READINGS["v_max"]] + [("T_max", r) for r in READINGS["T_max"]]}
+    out = {(name, r): [] for name in ("A_max", "v_max", "T_max") for r in READINGS[name]}
     for j in range(len(traj.grains)):
         u, v, a = sign * traj.u[:, j], sign * traj.v[:, j], sign * traj.a[:, j]
         before = t <= reflection[j]
