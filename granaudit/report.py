@@ -1,0 +1,103 @@
+"""``granaudit report --out DIR``: the whole audit as LaTeX, figures, data and (with TeX) PDF.
+
+Collects every result (verification/bundle.py, cached), writes the report (report/), and
+prints a summary table: verdict counts, the files, the page count and the wall times.
+Exit 0 when the report was written (and built, where TeX exists), 1 when the PDF build
+failed or left undefined references, 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import time
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--out", required=True, help="output folder (created if missing)")
+    parser.add_argument("--quick", action="store_true",
+                        help="reduced sweeps (p = 1, 1.5, 2, 3 at N = 500): for tests")
+    parser.add_argument("--title", default=None, help="the report's title (any text)")
+    parser.add_argument("--no-cache", action="store_true", help="recompute everything")
+    parser.add_argument("--cache-dir", default=None, help="cache folder (default: "
+                        "$GRANAUDIT_CACHE or ~/.cache/granaudit)")
+    parser.add_argument("--no-pdf", action="store_true", help="write the .tex only")
+    parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+
+
+def _validated(args) -> pathlib.Path:
+    out = pathlib.Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out must be a folder, got the file {out}")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    if args.title is not None and not args.title.strip():
+        raise ValueError("--title must not be empty")
+    return out
+
+
+def _progress():
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    bar = Progress("[progress.description]{task.description}", BarColumn(),
+                   MofNCompleteColumn(), TimeElapsedColumn(), console=Console(stderr=True),
+                   transient=True)
+    tasks: dict = {}
+
+    def tick(stage: str, done: int, total: int) -> None:
+        if stage not in tasks:
+            tasks[stage] = bar.add_task(stage, total=total)
+        bar.update(tasks[stage], completed=done, total=max(total, 1))
+    return bar, tick
+
+
+def _summary(doc: dict) -> None:
+    from granaudit.output import emit_table
+    from theory.verdict import STYLES
+
+    emit_table("granaudit report: verdicts", ("verdict", "claims"),
+               [(k, n) for k, n in doc["summary"].items()], styles=lambda r: STYLES[r[0]])
+    rows = [("folder", doc["out"]), ("tex", doc["tex"]),
+            ("pdf", doc["pdf"] or doc["pdf_note"]), ("pages", doc["pages"]),
+            ("figures", len(doc["figures"])), ("wall time", f"{doc['wall_s']:.1f} s"),
+            ("cached stages", ", ".join(doc["cached"]) or "none")]
+    emit_table("granaudit report: output", ("item", "value"), rows)
+
+
+def run(args) -> int:
+    out = _validated(args)
+    from granaudit.output import emit_json
+    from report.build import how_to_build
+    from report.document import write_report
+    from verification.bundle import collect
+    from verification.cache import Cache
+
+    start = time.perf_counter()
+    cache = None if args.no_cache else Cache(args.cache_dir)
+    bar, tick = _progress()
+    with bar:
+        bundle = collect(quick=args.quick, cache=cache, progress=tick, workers=args.workers)
+        rep = write_report(bundle, out, args.title, build=not args.no_pdf, progress=tick,
+                           figure_cache=cache.folder / "figures" if cache else None)
+    b = rep.build
+    doc = {
+        "out": str(out), "tex": str(out / rep.tex),
+        "pdf": str(b.pdf) if b and b.pdf else None,
+        "pdf_note": (b.error if b and b.error else "" if b else
+                     "not built: no TeX found; build it with: " + how_to_build(out)),
+        "pages": b.pages if b else 0, "undefined_references": b.undefined if b else [],
+        "tex_inputs": b.inputs if b else [],
+        "figures": [f.pdf for f in rep.figures] + [f.png for f in rep.figures],
+        "data": [f.csv for f in rep.figures] + rep.tables,
+        "summary": bundle.audit["summary"], "quick": args.quick,
+        "timings": {**{k: v[0] for k, v in bundle.timings.items()}, **rep.timings},
+        "cached": [k for k, v in bundle.timings.items() if v[1]],
+        "wall_s": time.perf_counter() - start,
+    }
+    if args.json:
+        emit_json(doc)
+    else:
+        _summary(doc)
+        if b is None and not args.no_pdf:
+            print(doc["pdf_note"])
+    return 1 if b is not None and not b.ok else 0

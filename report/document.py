@@ -1,0 +1,252 @@
+"""The audit report: a Bundle (verification/bundle.py) -> DIR/audit.tex, figures, data, PDF.
+
+``write_report(bundle, out, title)`` draws the figures, writes the CSV behind every figure
+and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pdf
+(report/build.py).  Every number comes from the bundle; this module only arranges them.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pathlib
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from report import figures as F
+from report.build import BuildResult, build_pdf, tex_available
+from report.latex import Tex, escape, is_math, paper_math, paper_text, render
+from verification.cache import write_atomic
+
+TEMPLATE = "audit.tex.j2"
+DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
+VERDICT_COLORS = {"holds": "vholds", "holds-with-correction": "vcorr", "fails": "vfails",
+                  "regime-limited": "vregime", "not-checkable": "vnot",
+                  "needs-numerics": "vneeds"}
+EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
+FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
+              "text:fit-wavelength")
+
+
+@dataclass
+class Report:
+    """What was written: paths relative to ``folder``, the build and the wall times."""
+
+    folder: pathlib.Path
+    tex: str
+    figures: list
+    tables: list
+    build: BuildResult | None
+    timings: dict = field(default_factory=dict)
+
+
+def _where(ref: str) -> str:
+    kind, _, rest = ref.partition(":")
+    return f"eq. ({rest})" if kind == "eq" else rest.replace("-", " ")
+
+
+def _sentence(c: dict) -> str:
+    """One sentence for a finding: the correction if there is one, else the evidence's start."""
+    text = c["correction"] or c["evidence"]
+    if len(text) > EVIDENCE_SENTENCE:
+        cut = text[:EVIDENCE_SENTENCE]
+        text = cut[: cut.rfind("; ")] if "; " in cut else cut.rsplit(" ", 1)[0] + " ..."
+    return text
+
+
+def claim_rows(bundle) -> list[dict]:
+    """The claims with their quotes as LaTeX and their derivations, in the paper's order."""
+    rows = []
+    for i, c in enumerate(bundle.audit["claims"], start=1):
+        d = bundle.derivations.get(c["id"], {"asserted": [], "steps": []})
+        math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
+        rows.append({
+            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
+            "color": VERDICT_COLORS[c["verdict"]], "math": math,
+            "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
+            "asserted": [(a["key"], Tex(a["latex"])) for a in d["asserted"]],
+            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
+                      for s in d["steps"]],
+            "evidence": c["evidence"], "correction": c["correction"],
+            "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
+            "sentence": _sentence(c),
+        })
+    return rows
+
+
+def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:
+    for r in bundle.sweep:
+        if abs(r["scene"]["p"] - p) < 1e-12 and abs(r["scene"]["v_i"] - v_i) < 1e-15:
+            return r
+    return None
+
+
+def paper_fits(bundle) -> dict:
+    """Observable -> the paper's fitted exponent (claims' numeric_check)."""
+    out = {}
+    for c in bundle.audit["claims"]:
+        nc = c.get("numeric_check") or {}
+        if c["id"] in FIT_CLAIMS and "paper_value" in nc:
+            out[nc["observable"]] = nc | {"claim": c["id"], "verdict": c["verdict"]}
+    return out
+
+
+def exponent_rows(bundle) -> list[dict]:
+    """The exponent table: paper's formula and fit, ours with both errors, z."""
+    fits = paper_fits(bundle)
+    doc = _sweep_doc(bundle, bundle.settings["figure_p"], bundle.settings["figure_v_i"])
+    latex = bundle.exponents["latex"]
+    rows = []
+    for obs, f in fits.items():
+        ours = (doc or {}).get("observables", {}).get(obs, {})
+        name = bundle.exponents["observable_exponents"][obs]
+        rows.append({"observable": obs, "name": name.replace("_", " "),
+                     "formula": Tex(latex["paper"][name]),
+                     "lattice": Tex(latex["lattice-dispersion"][name]),
+                     "theory": f["theory"], "paper_value": f["paper_value"],
+                     "paper_err": f["paper_err"], "ours": ours.get("exponent"),
+                     "stat": ours.get("stat_err"), "sys": ours.get("sys_err"),
+                     "z": ours.get("z"), "verdict": ours.get("verdict", "n/a"),
+                     "claim_verdict": f["verdict"],
+                     "numeric": bundle.numeric_results.get(f["claim"])})
+    return rows
+
+
+def _csv_tables(bundle, folder: pathlib.Path, claims, exps) -> list[str]:
+    verdicts = F.write_csv(folder, "verdicts", ["claim", "paper_ref", "verdict", "correction",
+                                                "evidence"],
+                           [[c["id"], c["paper_ref"], c["verdict"], c["correction"] or "",
+                             c["evidence"]] for c in bundle.audit["claims"]])
+    exponents = F.write_csv(folder, "exponent_table",
+                            ["observable", "exponent", "theory_p1.5", "paper_value", "paper_err",
+                             "ours", "stat_err", "sys_err", "z", "verdict"],
+                            [[r["observable"], r["name"], r["theory"], r["paper_value"],
+                              r["paper_err"], r["ours"], r["stat"], r["sys"], r["z"],
+                              r["verdict"]] for r in exps])
+    return [verdicts, exponents]
+
+
+def _work_precision(bundle, folder: pathlib.Path) -> tuple[list, str]:
+    """(figures, note): the precision engineer's diagrams where both pieces exist."""
+    if bundle.precision is None:
+        return [], ("The work-precision studies (verification/precision.py) are not in this "
+                    "checkout, so this report has no work-precision diagrams.")
+    try:
+        wp = importlib.import_module("report.work_precision")
+    except ImportError:
+        return [], "report/work_precision.py is missing: the diagrams could not be drawn."
+    written = wp.write_work_precision_diagrams(bundle.precision["studies"], folder)
+    figs = []
+    for item in written or []:
+        path = pathlib.Path(str(getattr(item, "pdf", item)))
+        rel = path.relative_to(folder) if path.is_absolute() else path
+        if rel.suffix == ".pdf":
+            figs.append({"pdf": rel.as_posix(), "name": rel.stem.replace("_", " ")})
+    return figs, ""
+
+
+def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
+    """What this report cannot show, from what is missing in the bundle."""
+    out = []
+    if bundle.settings["quick"]:
+        out.append(f"Quick mode: the sweep covers only p = "
+                   f"{', '.join(f'{p:g}' for p in bundle.settings['p'])} at N = "
+                   f"{bundle.settings['N']}; the needs-numerics claims stay undecided.")
+    undecided = [c["id"] for c in bundle.audit["claims"] if c["verdict"] == "needs-numerics"]
+    if undecided and not bundle.settings["quick"]:
+        out.append(f"Claims left undecided: {', '.join(undecided)}.")
+    if wp_note:
+        out.append(wp_note)
+    vis = sorted({r["scene"]["v_i"] for r in bundle.sweep})
+    out.append(f"The regime map covers v_i = {', '.join(f'{v:g}' for v in vis)} only: the "
+               "impulses the paper's claims need.")
+    out.append("The paper's own data are not available: its figures are compared through the "
+               "numbers quoted in its text, not point by point.")
+    if not tex:
+        out.append("No TeX installation was found: audit.pdf was not built here.")
+    return out
+
+
+def _verdict_counts(bundle) -> list[tuple[str, int, str]]:
+    return [(k, n, VERDICT_COLORS[k]) for k, n in bundle.audit["summary"].items()]
+
+
+def _timing_rows(bundle, extra: dict) -> list[tuple[str, str, str]]:
+    rows = [(k, f"{v[0]:.1f}", "cached" if v[1] else "computed")
+            for k, v in bundle.timings.items()]
+    return rows + [(k, f"{v:.1f}", "this run") for k, v in extra.items()]
+
+
+def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> dict:
+    doc = _sweep_doc(bundle, bundle.settings["figure_p"], bundle.settings["figure_v_i"])
+    slopes = {o: f["paper_value"] for o, f in paper_fits(bundle).items()}
+    jobs = {
+        "fig1": (F.snapshots, (bundle.figure12,)),
+        "fig2": (F.leading_peaks, (bundle.figure12, doc["observables"], slopes)),
+        "fig3": (F.exponents_vs_p, (bundle.sweep, bundle.exponents, paper_fits(bundle))),
+        "regime": (F.regime_map, (bundle.sweep,)),
+        "spectrum": (F.spectrum_convergence, (bundle.spectrum,)),
+        "hankel": (F.hankel_accuracy, (bundle.hankel,)),
+    }
+    out = {}
+    for i, (name, (fn, args)) in enumerate(jobs.items()):
+        out[name] = F.draw(fn.__name__, fn, args, folder, cache)
+        tick("figures", i + 1, len(jobs))
+    return out
+
+
+def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
+    return [(name, min(min(r) for r in d), hankel["nominal"][name])
+            for name, d in hankel["digits"].items()]
+
+
+def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times: dict) -> dict:
+    claims = claim_rows(bundle)
+    return {
+        "title": title, "subtitle": DEFAULT_TITLE, "bundle": bundle, "claims": claims,
+        "findings": [c for c in claims if c["verdict"] != "holds"],
+        "counts": _verdict_counts(bundle), "total": len(claims),
+        "figs": figs, "exponent_rows": exponent_rows(bundle), "wp": wp, "wp_note": wp_note,
+        "prov": bundle.provenance, "timings": _timing_rows(bundle, extra_times),
+        "regimes": bundle.regimes, "spectrum": list(bundle.spectrum.values()),
+        "hankel_rows": _min_digits(bundle.hankel),
+        "fig_doc": _sweep_doc(bundle, bundle.settings["figure_p"],
+                              bundle.settings["figure_v_i"]),
+        "limits": limitations(bundle, wp_note, tex_available()),
+        "Tex": Tex, "escape": escape,
+    }
+
+
+def write_report(bundle, out: pathlib.Path, title: str | None = None, build: bool = True,
+                 progress: Callable[[str, int, int], None] | None = None,
+                 figure_cache: pathlib.Path | None = None) -> Report:
+    """Write DIR/audit.tex with its figures and data; build audit.pdf where TeX exists.
+
+    ``figure_cache``: a folder of figures drawn before, reused when their data are the same.
+    """
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    tick = progress or (lambda *a: None)
+    times: dict[str, float] = {}
+    start = time.perf_counter()
+    tick("figures", 0, 6)
+    figs = _figures(bundle, out, figure_cache, tick)
+    wp, wp_note = _work_precision(bundle, out)
+    times["figures"] = time.perf_counter() - start
+    tables = _csv_tables(bundle, out, None, exponent_rows(bundle))
+    tex = render(TEMPLATE, **context(bundle, title or DEFAULT_TITLE, figs, wp, wp_note, times))
+    write_atomic(out / "audit.tex", _tidy(tex))
+    result = None
+    if build and tex_available():
+        tick("pdf", 0, 1)
+        t0 = time.perf_counter()
+        deps = [f.pdf for f in figs.values()] + [w["pdf"] for w in wp]
+        result = build_pdf(out, "audit.tex", deps)
+        times["pdf"] = time.perf_counter() - t0
+        tick("pdf", 1, 1)
+    return Report(out, "audit.tex", list(figs.values()), tables, result, times)
+
+
+def _tidy(tex: str) -> str:
+    return re.sub(r"\n{3,}", "\n\n", tex)

@@ -1,0 +1,154 @@
+"""LaTeX text: escaping of every string from data, and the jinja2 environment.
+
+``Tex`` marks a string that already is LaTeX (sympy's output, our own markup): the
+environment escapes every value it prints unless it is a ``Tex``, so data are escaped once
+and sympy's LaTeX never twice.  Template syntax, safe beside LaTeX's braces:
+``\\VAR{x}``, ``\\BLOCK{for ...}``, ``\\#{comment}``.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import re
+
+import jinja2
+
+TEMPLATES = pathlib.Path(__file__).parent / "templates"
+
+SPECIALS = {
+    "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
+    "^": r"\textasciicircum{}", "_": r"\_", "%": r"\%", "~": r"\textasciitilde{}",
+    "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}",
+    "`": r"\textasciigrave{}", "'": r"\textquotesingle{}", '"': r"\textquotedbl{}",
+    "-": "-{}",  # no -- or --- ligatures (dashes)
+}
+UNICODE = {
+    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "−": "-", "–": "--", "—": "---",
+    "≤": r"\ensuremath{\le}", "≥": r"\ensuremath{\ge}", "≈": r"\ensuremath{\approx}",
+    "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
+    "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
+}
+LONG_WORD = 24  # characters without a space after which break points are offered
+
+
+class Tex(str):
+    """A string that is LaTeX already: printed as is."""
+
+    __slots__ = ()
+
+
+def _char(c: str) -> str:
+    if c in SPECIALS:
+        return SPECIALS[c]
+    if c in UNICODE:
+        return UNICODE[c]
+    if c in "\n\r\t\f\v":
+        return " "
+    if ord(c) < 32 or ord(c) == 127:
+        return ""
+    if ord(c) > 126:
+        return rf"\texttt{{[U+{ord(c):04X}]}}"
+    return c
+
+
+def _breakable(word: str) -> str:
+    """Offer line breaks after punctuation inside a long run of characters."""
+    if len(word) <= LONG_WORD:
+        return "".join(_char(c) for c in word)
+    return "".join(_char(c) + (r"\allowbreak{}" if c in ",;/*=+-)]" else "") for c in word)
+
+
+def escape(value) -> Tex:
+    """Any value as LaTeX text: specials, control and non-ASCII characters made literal.
+
+    A ``Tex`` passes unchanged (so escaping is never applied twice); None is empty.
+    """
+    if isinstance(value, Tex):
+        return value
+    if value is None:
+        return Tex("")
+    text = number(value) if isinstance(value, float) else str(value)
+    out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
+    return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
+
+
+def _spaces(run: str) -> str:
+    return " " if run else ""
+
+
+def number(x, digits: int = 4) -> str:
+    """A float for a table: ``digits`` significant digits, "n/a" when missing or not finite."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "n/a"
+    if isinstance(x, int):
+        return str(x)
+    return f"{x:.{digits}g}"
+
+
+def fixed(x, decimals: int = 4) -> str:
+    """A float with fixed decimals (exponents, errors), "n/a" when missing or not finite."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "n/a"
+    return f"{x:.{decimals}f}"
+
+
+def texttt(value) -> Tex:
+    return Tex(r"\texttt{" + escape(value) + "}")
+
+
+def _finalize(value):
+    return escape(value)
+
+
+def environment() -> jinja2.Environment:
+    """jinja2 with LaTeX-safe delimiters; every printed value goes through ``escape``."""
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        block_start_string=r"\BLOCK{", block_end_string="}",
+        variable_start_string=r"\VAR{", variable_end_string="}",
+        comment_start_string=r"\#{", comment_end_string="}",
+        line_statement_prefix=None, line_comment_prefix="%#",
+        trim_blocks=True, lstrip_blocks=True, autoescape=False,
+        finalize=_finalize, undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+    )
+    env.filters.update(e=escape, tex=Tex, number=number, fixed=fixed, tt=texttt)
+    return env
+
+
+def render(template: str, **context) -> str:
+    """Render ``templates/<template>`` with ``context``."""
+    return environment().get_template(template).render(**context)
+
+
+# --- the paper's own LaTeX ----------------------------------------------------------------
+
+# the paper's \label names -> the numbers of the compiled paper (design.md's [HJK eq. N])
+PAPER_LABELS = {"vari": 2, "linear": 3, "continuum": 5, "position": 6, "sol": 7, "asymp": 9,
+                "ampli": 10, "phase": 11, "velocity": 12, "dis": 13, "vel": 14, "time": 17}
+
+
+def _refs(tex: str) -> str:
+    return re.sub(r"\\ref\{(\w+)\}", lambda m: str(PAPER_LABELS.get(m.group(1), "?")), tex)
+
+
+def is_math(quote: str) -> bool:
+    """Whether a quote is bare math (no ``$``, but commands, sub- or superscripts)."""
+    return "$" not in quote and re.search(r"\\[a-zA-Z]|[_^=]", quote) is not None
+
+
+def paper_math(quote: str) -> Tex:
+    """A displayed equation as printed, made to stand alone: eqnarray's ``&``, line breaks,
+    ``\\nonumber`` and ``\\label`` removed, the trailing punctuation dropped."""
+    tex = re.sub(r"\\nonumber|\\label\{[^}]*\}", "", quote)
+    tex = tex.replace("&", " ").replace(r"\\", " ")
+    tex = re.sub(r"\s+", " ", tex).strip().rstrip(",.").strip()
+    return Tex(_refs(tex))
+
+
+def paper_text(quote: str) -> Tex:
+    """A quoted sentence as printed, its inline math balanced (the quote may cut a $...$)."""
+    tex = re.sub(r"\s+", " ", _refs(quote)).strip()
+    if tex.count("$") % 2:
+        tex = tex + "$" if tex.startswith("$") else "$" + tex
+    return Tex(tex)

@@ -1,0 +1,114 @@
+"""``granaudit report --quick``: the files, the PDF's text, and a hostile title.
+
+One quick report is built per session (cold cache); the hostile-title report reuses its
+cache.  Where TeX is missing the PDF checks skip locally and fail in CI (.ci/run installs
+latexmk, TeX Live and poppler's pdftotext).
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+
+from report.build import pdf_text, tex_available
+
+FIGURES = ("fig1_snapshots", "fig2_leading_peaks", "fig3_exponents", "regime_map",
+           "spectrum_convergence", "hankel_accuracy")
+HOSTILE = r"a_b & 100% $x$ \input{injected}"
+MARKER = "INJECTED-MARKER-5Q7Z"
+
+
+def _report(out, cache, *extra):
+    proc = subprocess.run([sys.executable, "-m", "granaudit", "report", "--out", str(out),
+                           "--quick", "--cache-dir", str(cache), "--json", *extra],
+                          capture_output=True, text=True, timeout=300)
+    return proc
+
+
+def _needs_tex():
+    if tex_available() and _has_pdftotext():
+        return
+    if os.environ.get("CI"):
+        pytest.fail("CI must install latexmk, TeX Live and pdftotext (.ci/run)")
+    pytest.skip("no TeX or pdftotext here")
+
+
+def _has_pdftotext() -> bool:
+    import shutil
+
+    return shutil.which("pdftotext") is not None
+
+
+def _flat(text: str) -> str:
+    return re.sub(r"\s+", " ", text.replace("\u2019", "'"))
+
+
+@pytest.fixture(scope="session")
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("report-cache")
+
+
+@pytest.fixture(scope="session")
+def quick(tmp_path_factory, cache):
+    out = tmp_path_factory.mktemp("report")
+    proc = _report(out, cache)
+    return out, proc
+
+
+@pytest.mark.slow
+def test_quick_report_writes_tex_figures_and_data(quick):
+    out, proc = quick
+    assert proc.returncode in (0, 1), proc.stderr[-3000:]
+    doc = json.loads(proc.stdout)
+    assert (out / "audit.tex").exists()
+    for name in FIGURES:
+        for path in (f"figures/{name}.pdf", f"figures/{name}.png", f"data/{name}.csv"):
+            assert (out / path).stat().st_size > 0, path
+    assert (out / "data" / "verdicts.csv").read_text().startswith("claim,paper_ref,verdict")
+    assert sum(doc["summary"].values()) == len(
+        (out / "data" / "verdicts.csv").read_text().splitlines()) - 1
+    assert not [p for p in out.rglob("*.tmp")], "half-written files left behind"
+
+
+@pytest.mark.slow
+def test_quick_report_pdf_has_the_verdict_table_and_figures(quick):
+    _needs_tex()
+    out, proc = quick
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    doc = json.loads(proc.stdout)
+    assert doc["pdf"] and doc["pages"] > 5
+    assert doc["undefined_references"] == []
+    text = _flat(pdf_text(out / "audit.pdf"))
+    assert "Verdicts, claim by claim" in text
+    assert "# claim where in the paper verdict" in text
+    assert "Verdict counts" in text
+    for n in range(1, 7):
+        assert f"Figure {n}:" in text, n
+    assert "Reproduction of the paper's Fig. 1" in text
+    assert "Reproduction of the paper's Fig. 2" in text
+
+
+@pytest.mark.slow
+def test_hostile_title_is_literal_and_reads_no_stray_file(tmp_path, cache, quick):
+    _needs_tex()
+    (tmp_path / "injected.tex").write_text(MARKER + "\n")
+    proc = _report(tmp_path, cache, "--title", HOSTILE)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    doc = json.loads(proc.stdout)
+    text = _flat(pdf_text(tmp_path / "audit.pdf"))
+    assert HOSTILE in text
+    assert MARKER not in text
+    assert not [f for f in doc["tex_inputs"] if "injected" in f]
+    assert "injected.tex" not in (tmp_path / "audit.log").read_text()
+
+
+def test_bad_out_is_exit_2(tmp_path):
+    target = tmp_path / "a-file"
+    target.write_text("x")
+    proc = subprocess.run([sys.executable, "-m", "granaudit", "report", "--out", str(target)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert len(proc.stderr.strip().splitlines()) == 1

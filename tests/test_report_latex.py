@@ -1,0 +1,100 @@
+"""report/latex.py: every data string escaped once, the paper's LaTeX made to stand alone.
+
+The round trip (escape -> pdflatex -> pdftotext gives the string back) runs where TeX is
+installed; in CI (which installs it) a missing TeX fails instead of skipping.
+"""
+
+import os
+import re
+import shutil
+import subprocess
+import unicodedata
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from report.latex import SPECIALS, UNICODE, Tex, environment, escape, paper_math, paper_text
+
+ASCII = st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=60)
+ANY = st.text(max_size=60)
+SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}"},
+                   key=len, reverse=True)
+
+
+def _bare(tex: str) -> str:
+    """The escaped text with every sequence escape() emits removed."""
+    tex = re.sub(r"\\texttt\{\[U\+[0-9A-F]{4,6}\]\}", "", tex)
+    for seq in SEQUENCES:
+        tex = tex.replace(seq, "")
+    return tex.replace("{}", "")
+
+
+@given(ANY)
+def test_no_special_survives(s):
+    bare = _bare(escape(s))
+    assert not set(bare) & set("\\{}$&#^_%~"), bare
+
+
+@given(ANY)
+def test_output_is_printable_ascii(s):
+    out = escape(s)
+    assert all(32 <= ord(c) <= 126 for c in out), out
+
+
+@given(ANY)
+def test_escaping_twice_is_escaping_once(s):
+    once = escape(s)
+    assert isinstance(once, Tex)
+    assert escape(once) == once
+
+
+def test_tex_passes_unchanged():
+    sympy_latex = Tex(r"\frac{1}{4} \left(1 - \frac{1}{p}\right)")
+    assert escape(sympy_latex) is sympy_latex
+
+
+def test_template_escapes_data_but_not_tex():
+    env = environment()
+    out = env.from_string(r"\VAR{a} | \VAR{b}").render(a="50% of $x_1$", b=Tex(r"\alpha_1"))
+    assert out == r"50\% of \$x\_1\$ | \alpha_1"
+
+
+def test_paper_math_drops_eqnarray_markup():
+    quote = r"v(h)&\propto&h^{-\frac{1}{4}}" "\n" r"\nonumber \\ &+&mg,"
+    assert paper_math(quote) == r"v(h) \propto h^{-\frac{1}{4}} + mg"
+
+
+def test_paper_text_balances_a_cut_dollar_and_resolves_refs():
+    assert paper_text(r"$T_{max}\sim h^{0.170}").count("$") == 2
+    assert paper_text(r"N\sim h^{0.338}$").startswith("$")
+    assert "12" in paper_text(r"into Eq. (\ref{velocity})")
+
+
+def _tex_or_fail():
+    if shutil.which("pdflatex") and shutil.which("pdftotext"):
+        return
+    if os.environ.get("CI"):
+        pytest.fail("CI must have pdflatex and pdftotext (.ci/run installs them)")
+    pytest.skip("pdflatex or pdftotext not installed")
+
+
+@settings(max_examples=5)
+@given(st.lists(ASCII.filter(str.strip), min_size=8, max_size=8))
+def test_round_trip_through_pdflatex(tmp_path_factory, strings):
+    _tex_or_fail()
+    folder = tmp_path_factory.mktemp("roundtrip")
+    body = "\n".join(rf"\par Q{i}: {escape(s)}" for i, s in enumerate(strings))
+    (folder / "t.tex").write_text(
+        "\\documentclass{article}\\usepackage[T1]{fontenc}\\usepackage{textcomp}"
+        "\\usepackage{mathptmx}\\begin{document}\\raggedright\\hyphenpenalty=10000"
+        "\\exhyphenpenalty=10000\n" + body + "\n\\end{document}\n")
+    run = subprocess.run(["pdflatex", "-halt-on-error", "-interaction=nonstopmode",
+                          "-no-shell-escape", "t.tex"], cwd=folder, capture_output=True,
+                         text=True, timeout=60)
+    assert run.returncode == 0, run.stdout[-2000:]
+    text = subprocess.run(["pdftotext", "t.pdf", "-"], cwd=folder, capture_output=True,
+                          text=True, timeout=60).stdout
+    flat = re.sub(r"\s+", "", unicodedata.normalize("NFKC", text))
+    for i, s in enumerate(strings):
+        assert f"Q{i}:" + re.sub(r"\s+", "", s) in flat, (s, flat)
