@@ -61,10 +61,15 @@ def test_lattice_dispersion_matches_paper_below_three(q):
         assert same == (q <= 3), (name, q)  # p = 3: both branches give the same number
 
 
+RATIO = force_constant(M.n) / force_constant(1)
+
+
 @given(P, st.integers(min_value=2, max_value=500))
 def test_force_constant_power_law(q, j):
-    ratio = force_constant(j).subs(M.p, q) / force_constant(1).subs(M.p, q)
-    assert sp.simplify(ratio - sp.Integer(j) ** (1 - 1 / q)) == 0
+    # exact in n at p = q; then at grain j to 30 digits (exact powers of j overflow)
+    assert sp.simplify(sp.powsimp(RATIO.subs(M.p, q) / M.n ** (1 - 1 / q), force=True)) == 1
+    value = sp.N(RATIO.subs({M.p: q, M.n: j}), 30)
+    assert abs(value / sp.N(sp.Integer(j) ** (1 - 1 / q), 30) - 1) < 1e-25  # 30-digit round-off
 
 
 @given(P, st.integers(min_value=2, max_value=50))

@@ -97,7 +97,8 @@ def _random_point(symbols, rng: random.Random) -> dict:
         if s.is_integer:
             point[s] = rng.randint(2, 40)
         else:
-            point[s] = sp.Rational(rng.randint(11, 97), rng.randint(7, 31))
+            # a 40-digit Float: exact rational powers of integers can overflow sympy
+            point[s] = sp.Float(sp.Rational(rng.randint(11, 97), rng.randint(7, 31)), 40)
     return point
 
 
@@ -128,8 +129,8 @@ def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, 
     """Whether ``expr`` is identically zero; returns (answer, how it was decided).
 
     A cheap normal form first; then ``samples`` random rational points of all free symbols
-    (p in (11/31, 97/7), integers in 2..40) evaluated to 30 digits: a nonzero value decides
-    "nonzero"; otherwise full simplification is tried to say "symbolically zero", and the
+    (p in (11/31, 97/7) as 40-digit floats, integers in 2..40) evaluated to 30 digits: a
+    nonzero value decides "nonzero"; otherwise full simplification is tried to say "symbolically zero", and the
     numeric verdict is reported where sympy cannot decide.
     """
     expr = sp.sympify(expr)
