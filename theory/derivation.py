@@ -130,8 +130,8 @@ def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, 
 
     A cheap normal form first; then ``samples`` random rational points of all free symbols
     (p in (11/31, 97/7) as 40-digit floats, integers in 2..40) evaluated to 30 digits: a
-    nonzero value decides "nonzero"; otherwise full simplification is tried to say "symbolically zero", and the
-    numeric verdict is reported where sympy cannot decide.
+    nonzero value decides "nonzero"; otherwise full simplification is tried to say
+    "symbolically zero", and the numeric verdict is reported where sympy cannot decide.
     """
     expr = sp.sympify(expr)
     quick = _light(expr)
