@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 from theory import model as M
 from theory.bessel import bessel_residual, eq6_coefficients, match_bessel
 from theory.claims import by_id
-from theory.exponents import lattice_dispersion_exponents, paper_exponents
+from theory.continuum import asserted_psi_tt, continuum_limit
+from theory.exponents import lattice_dispersion_exponents, mode_chain, paper_exponents
 from theory.grain_velocity import power_counting
 from theory.linearization import change_of_variable, force_constant
 
@@ -100,3 +101,15 @@ def test_k_squared_term_dominates_at_the_papers_alpha(q):
     for terms in TERMS:
         at_alpha = {k: at(v.subs(M.alpha, E["frequency"]), q) for k, v in terms.items()}
         assert at_alpha["k k"] > at_alpha["k/h"] > at_alpha["1/h^2"]
+
+
+PSI_TT_RESIDUAL = (asserted_psi_tt(CLAIMS["eq5"].asserted,
+                                   CLAIMS["text:continuum-definitions"].asserted)
+                   - continuum_limit().result).doit()
+VPH_RESIDUAL = CLAIMS["eq11"].asserted["v_ph"] - mode_chain()["phase"].v_ph
+
+
+@given(P)
+def test_continuum_limit_and_phase_velocity(q):
+    assert sp.simplify(sp.powsimp(PSI_TT_RESIDUAL.subs(M.p, q), force=True)) == 0  # [HJK eq. 5]
+    assert sp.simplify(sp.powsimp(VPH_RESIDUAL.subs(M.p, q), force=True)) == 0  # [HJK eq. 11]
