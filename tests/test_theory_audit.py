@@ -62,3 +62,9 @@ def test_cli_table(capsys):
     assert main(["audit"]) == 0
     out = capsys.readouterr().out
     assert "eq19" in out and "needs-numerics" in out
+
+
+@pytest.mark.slow
+def test_closing_note_lists_every_claim_not_holding(audit):
+    note = audit.closing_note().splitlines()
+    assert len(note) == len(audit.not_holding()) == len(CLAIMS) - audit.summary["holds"]

@@ -31,6 +31,14 @@ class Audit:
     def not_holding(self) -> list[Verdict]:
         return [v for v in self.verdicts if v.verdict != "holds"]
 
+    def closing_note(self) -> str:
+        """Every claim that is not ``holds``, one line each: verdict and reason."""
+        lines = []
+        for v in self.not_holding():
+            reason = v.correction or v.summary_line
+            lines.append(f"- {v.claim_id} ({v.verdict}): {reason}")
+        return "\n".join(lines)
+
     def to_json(self) -> dict:
         by = {c.id: c for c in self.claims}
         rows = [{"id": v.claim_id, "paper_ref": by[v.claim_id].paper_ref,

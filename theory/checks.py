@@ -153,7 +153,9 @@ def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extr
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
           f"lattice-dispersion re-derivation agrees on p in {_set(domain)}{extra}")
-    corr = None if domain == M.P_DOMAIN else f"lattice dispersion: {_elsewhere(asserted, name)}"
+    corr = None if domain == M.P_DOMAIN else (
+        f"re-derived (lattice dispersion) for p in {_set(domain)} only; "
+        f"{_elsewhere(asserted, name)}")
     return _v(claim, verdict, ev, corr, ("solve a linear system", "power counting"),
               numeric=numeric)
 
@@ -691,7 +693,8 @@ def _lambda_p(c, claims):
     regime = domain != M.P_DOMAIN
     return _v(c, decide(ok, regime=regime), f"d/dp of the eq. 18 exponent = {paper}; lattice "
               f"dispersion: independent of p only on {_set(domain)}",
-              f"lattice dispersion: {_elsewhere(_exp('wavelength'), 'wavelength')}"
+              f"p-independent for p in {_set(domain)} only; "
+              f"{_elsewhere(_exp('wavelength'), 'wavelength')}"
               if regime else None, ("differentiate",))
 
 
@@ -788,8 +791,8 @@ def _weak(c, claims):
               f"{imp['ratio_top']} {'<=' if weak else '>'} {WEAK_RATIO}; it falls as "
               f"n^({imp['decay_exponent']}) below {WEAK_RATIO} for n > "
               f"{imp['depth_below_threshold']}; v_i = {v_si} m/s",
-              None if weak else "eq. 4 holds only below ~"
-              f"{sp.ceiling(imp['depth_below_threshold'])} grains; the top of the chain is "
+              None if weak else "eq. 4 holds only deeper than grain ~"
+              f"{sp.ceiling(imp['depth_below_threshold'])}; the top of the chain is "
               "strongly nonlinear",
               ("unit conversion", "power counting"))
 
