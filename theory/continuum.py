@@ -74,7 +74,7 @@ def normal_mode_equation(frequency: sp.Expr, c1: sp.Expr) -> Derivation:
     lhs = sp.cancel(sp.diff(time_factor, M.t, 2) / time_factor) * U  # psi_tt / time factor
     rhs = cont.prefactor * sp.diff(MU_PROFILE * sp.diff(U, M.h), M.h)
     ode = sp.expand((rhs - lhs).subs(M.c_1, c1) / (cont.prefactor * MU_PROFILE))
-    ode = d.add("substitute", ["eq5", "text:string-speed"], sp.expand(simplify_positive(ode)))
+    ode = d.add("substitute", ["eq5", "text:string-speed"], sp.expand(tidy(ode)))
     d.coefficients = {
         "u''": simplify_positive(ode.coeff(sp.Derivative(U, (M.h, 2)))),
         "u'": simplify_positive(ode.coeff(sp.Derivative(U, M.h))),

@@ -128,10 +128,10 @@ def _sampled(expr: sp.Expr, samples: int, seed: int) -> float:
 def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, str]:
     """Whether ``expr`` is identically zero; returns (answer, how it was decided).
 
-    A cheap normal form first; then ``samples`` random rational points of all free symbols
-    (p in (11/31, 97/7) as 40-digit floats, integers in 2..40) evaluated to 30 digits: a
-    nonzero value decides "nonzero"; otherwise full simplification is tried to say
-    "symbolically zero", and the numeric verdict is reported where sympy cannot decide.
+    A cheap normal form first; then one random rational point of all free symbols (p in
+    (11/31, 97/7) as 40-digit floats, integers in 2..40) evaluated to 30 digits: a nonzero
+    value decides "nonzero"; otherwise full simplification is tried to say "symbolically
+    zero"; where sympy cannot decide, ``samples`` random points give the numeric verdict.
     """
     expr = sp.sympify(expr)
     quick = _light(expr)
@@ -140,12 +140,15 @@ def vanishes(expr: sp.Expr, samples: int = 24, seed: int = 1999) -> tuple[bool, 
     if not quick.free_symbols:
         value = complex(sp.N(quick, 30))
         return abs(value) < 1e-25, f"constant {sp.N(quick, 6)}"
-    worst = _sampled(quick, samples, seed)
     # 30-digit evaluation: a true zero leaves round-off below 1e-20
+    worst = _sampled(quick, 1, seed)
     if worst >= 1e-20:
         return False, f"nonzero (|residual| = {worst:.3g} at a random rational point)"
     if simplify_positive(expr) == 0:
         return True, "symbolically zero"
+    worst = _sampled(quick, samples, seed + 1)
+    if worst >= 1e-20:
+        return False, f"nonzero (|residual| = {worst:.3g} at a random rational point)"
     return True, f"zero at {samples} random numeric points (|residual| < 1e-20)"
 
 

@@ -8,6 +8,8 @@ the power counting of [HJK eq. 12] term by term, for a wavenumber ``k ~ h^s``.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from theory import model as M
@@ -16,6 +18,7 @@ from theory.derivation import Derivation, exponent_of, simplify_positive
 S = sp.Symbol("s", real=True)  # exponent of k(h)
 
 
+@lru_cache(maxsize=8)
 def balance_terms(a_psi: sp.Expr, mu_exp: sp.Expr) -> dict[str, sp.Expr]:
     """Depth exponents of the terms of ``d/dh[h^mu_exp d/dh (h^a_psi e^(i kappa h^(s+1)))]``.
 
