@@ -155,3 +155,13 @@ def test_no_verdict_is_transcribed():
 
     source = (Path(__file__).resolve().parents[1] / "theory" / "claims.py").read_text()
     assert not [v for v in VERDICTS if f'"{v}"' in source]
+
+
+def test_exponents_follow_the_transcribed_beta_relation():
+    # with the dominant (degenerate) balance in place of the paper's, eq. 15 has no solution
+    claims = by_id()
+    claims["text:beta-relation"] = _mutate("text:beta-relation", "beta",
+                                           M.alpha - R(1, 4) + 1 / (4 * p))
+    before = check_claim(by_id()["eq15"]).verdict
+    after = check_claim(claims["eq15"], claims).verdict
+    assert (before, after) == ("regime-limited", "fails")

@@ -140,10 +140,10 @@ def _elsewhere(asserted: sp.Expr, name: str) -> str:
                      if not region.is_empty and not _same(expr, asserted))
 
 
-def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extra=""):
+def _physics(claim, claims, asserted, algebra_ok, algebra_note, name, numeric=None):
     """Verdict for an exponent the paper obtains by its exponent algebra [HJK eqs. 15-18]."""
     domain = _agreement_domain(asserted, name)
-    beta_ok = _beta_relation_is_dominant()[0]
+    beta_ok = _beta_relation_is_dominant(claims["text:beta-relation"].asserted["beta"])[0]
     if not algebra_ok or domain.is_empty:
         verdict = "fails"
     elif domain == M.P_DOMAIN:  # right everywhere: as derived, or after a corrected derivation
@@ -152,7 +152,7 @@ def _physics(claim, asserted, algebra_ok, algebra_note, name, numeric=None, extr
         verdict = decide(True, regime=True)
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
-          f"lattice-dispersion re-derivation agrees on p in {_set(domain)}{extra}")
+          f"lattice-dispersion re-derivation agrees on p in {_set(domain)}")
     corr = None if domain == M.P_DOMAIN else (
         f"re-derived (lattice dispersion) for p in {_set(domain)} only; "
         f"{_elsewhere(asserted, name)}")
@@ -174,7 +174,7 @@ def _abstract_velocity(c, claims):
     a = c.asserted["exponent"]
     ok = _same(a, _exp("grain_velocity"))
     note = f"asserted {_fmt(a)} vs eq. 15 algebra {_fmt(_exp('grain_velocity'))}"
-    return _physics(c, a, ok, note, "grain_velocity")
+    return _physics(c, claims, a, ok, note, "grain_velocity")
 
 
 @check("abstract:phase-velocity")
@@ -389,8 +389,9 @@ def _eq6(c, claims):
     c1 = string_speed(defs, claims["text:string-speed"].asserted["c_1"])
     derived = normal_mode(claims["text:normal-mode"].asserted["frequency"], c1).result
     ok, how = vanishes(derived - c.asserted["lhs"])
+    damping = _fmt(co["u'"])
     return _v(c, decide(ok), f"normal mode in the continuum chain, divided by mu(h), minus eq. 6: "
-              f"{how}; u' coefficient {_fmt(co[chr(117) + chr(39)])}",
+              f"{how}; u' coefficient {damping}",
               rules=("separate variables", "substitute"),
               dims=_argument_dims(c.asserted["lhs"], "all terms of one dimension"))
 
@@ -586,11 +587,11 @@ def _power_counting(k_def):
 
 
 @lru_cache(maxsize=8)
-def _beta_relation_is_dominant(beta_rel=None):
-    """(asserted beta relation is the dominant balance with k = omega/v_ph, evidence)."""
-    from theory.claims import by_id
+def _beta_relation_is_dominant(beta_rel):
+    """(``beta_rel`` is the dominant balance of eq. 12 with k = omega/v_ph, the matches found).
 
-    beta_rel = by_id()["text:beta-relation"].asserted["beta"] if beta_rel is None else beta_rel
+    Dominance is judged at the paper's own alpha [HJK eq. 16] for p in [1, 10].
+    """
     alpha_star = _exp("frequency")
     found = []
     conventions = (("k = v_ph/omega", M.v_ph / M.omega), ("k = omega/v_ph", M.omega / M.v_ph))
@@ -649,7 +650,7 @@ def _sweep(observable, p_values):
 def _eq15(c, claims):
     sol = _solved(claims).solution
     ok = sol is not None and _same(sol[M.beta], c.asserted["exponent"])
-    return _physics(c, c.asserted["exponent"], ok, f"solving the two relations: beta = "
+    return _physics(c, claims, c.asserted["exponent"], ok, f"solving the two relations: beta = "
                     f"{_fmt(sol[M.beta]) if sol else 'no unique solution'}", "grain_velocity",
                     _sweep("v_max", [1.25, 1.5, 2, 2.5, 4, 6]))
 
@@ -658,7 +659,7 @@ def _eq15(c, claims):
 def _eq16(c, claims):
     sol = _solved(claims).solution
     ok = sol is not None and _same(sol[M.alpha], c.asserted["exponent"])
-    return _physics(c, c.asserted["exponent"], ok, f"solving the two relations: alpha = "
+    return _physics(c, claims, c.asserted["exponent"], ok, f"solving the two relations: alpha = "
                     f"{_fmt(sol[M.alpha]) if sol else 'no unique solution'}", "frequency",
                     _sweep("T_max", [1.25, 1.5, 2, 2.5, 4, 6]))
 
@@ -673,7 +674,7 @@ def _t_lambda(claims):
 def _eq17(c, claims):
     d = _t_lambda(claims)
     ok = _same(d["T=A/v"], c.asserted["exponent"]) and _same(d["T=1/omega"], c.asserted["exponent"])
-    return _physics(c, c.asserted["exponent"], ok, f"A/v: {_fmt(d['T=A/v'])}, 1/omega: "
+    return _physics(c, claims, c.asserted["exponent"], ok, f"A/v: {_fmt(d['T=A/v'])}, 1/omega: "
                     f"{_fmt(d['T=1/omega'])}", "period", _sweep("T_max", [1.25, 1.5, 2, 2.5, 4, 6]))
 
 
@@ -681,8 +682,8 @@ def _eq17(c, claims):
 def _eq18(c, claims):
     d = _t_lambda(claims)
     ok = _same(d["lambda"], c.asserted["exponent"])
-    return _physics(c, c.asserted["exponent"], ok, f"T v_ph: {_fmt(d['lambda'])}", "wavelength",
-                    _sweep("N_lead", [1.25, 1.5, 2, 2.5, 4, 6]))
+    return _physics(c, claims, c.asserted["exponent"], ok, f"T v_ph: {_fmt(d['lambda'])}",
+                    "wavelength", _sweep("N_lead", [1.25, 1.5, 2, 2.5, 4, 6]))
 
 
 @check("text:wavelength-independent-of-p")
