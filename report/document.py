@@ -8,10 +8,12 @@ and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pd
 from __future__ import annotations
 
 import importlib
+import os
 import pathlib
 import re
 import time
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
 from report import figures as F
@@ -127,23 +129,56 @@ def _csv_tables(bundle, folder: pathlib.Path, claims, exps) -> list[str]:
     return [verdicts, exponents]
 
 
-def _work_precision(bundle, folder: pathlib.Path) -> tuple[list, str]:
-    """(figures, note): the precision engineer's diagrams where both pieces exist."""
-    if bundle.precision is None:
-        return [], ("The work-precision studies (verification/precision.py) are not in this "
-                    "checkout, so this report has no work-precision diagrams.")
+def _work_precision_diagrams(doc: dict, folder: pathlib.Path) -> list[str]:
+    """report/work_precision.py's diagrams (PDF and PNG) under figures/; [] where absent."""
     try:
         wp = importlib.import_module("report.work_precision")
     except ImportError:
+        return []
+    written = wp.write_work_precision_diagrams(doc, folder / "figures")
+    return [pathlib.Path(p).resolve().relative_to(folder.resolve()).as_posix() for p in written]
+
+
+def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple[list, str]:
+    """(figures, note): the work-precision diagrams where both pieces exist."""
+    if bundle.precision is None:
+        return [], ("The work-precision studies (verification/precision.py) are not in this "
+                    "checkout, so this report has no work-precision diagrams.")
+    if not written:
         return [], "report/work_precision.py is missing: the diagrams could not be drawn."
-    written = wp.write_work_precision_diagrams(bundle.precision["studies"], folder)
-    figs = []
-    for item in written or []:
-        path = pathlib.Path(str(getattr(item, "pdf", item)))
-        rel = path.relative_to(folder) if path.is_absolute() else path
-        if rel.suffix == ".pdf":
-            figs.append({"pdf": rel.as_posix(), "name": rel.stem.replace("_", " ")})
-    return figs, ""
+    data = _work_precision_csv(bundle.precision, folder)
+    figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
+             "csv": data.get(p.stem, "")}
+            for p in map(pathlib.Path, written) if p.suffix == ".pdf"]
+    note = ("" if not bundle.precision.get("quick") else
+            "These diagrams come from the quick study (granaudit precision --quick); run "
+            "granaudit precision once and the report shows the full study.")
+    return figs, note
+
+
+POINT_FIELDS = ("knob", "dt", "dt_omega", "rtol", "wall_s", "force_evals", "err_traj",
+                "err_obs", "err_exp", "err_exp_n_lead", "failed")
+
+
+def _work_precision_csv(doc: dict, folder: pathlib.Path) -> dict[str, str]:
+    """data/work_precision_<scene>.csv (one row per run), ..._evaluators, ..._linear."""
+    out = {}
+    for scene in dict.fromkeys(r["scene"] for r in doc.get("studies", [])):
+        rows = [[r["method"], *(pt.get(k, "") for k in POINT_FIELDS)]
+                for r in doc["studies"] if r["scene"] == scene for pt in r["points"]]
+        name = f"work_precision_{scene}"
+        out[name] = F.write_csv(folder, name, ["method", *POINT_FIELDS], rows)
+    if doc.get("evaluators"):
+        keys = list(doc["evaluators"][0])
+        out["work_precision_evaluators"] = F.write_csv(
+            folder, "work_precision_evaluators", keys,
+            [[e.get(k, "") for k in keys] for e in doc["evaluators"]])
+    if doc.get("linear_vs_nonlinear"):
+        rows = [[r["v_i"], r["N"], which, r[which].get("wall_s"), r[which].get("err_traj")]
+                for r in doc["linear_vs_nonlinear"] for which in ("linear", "nonlinear")]
+        out["work_precision_linear"] = F.write_csv(
+            folder, "work_precision_linear", ["v_i", "N", "model", "wall_s", "err_traj"], rows)
+    return out
 
 
 def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
@@ -188,12 +223,20 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
         "regime": (F.regime_map, (bundle.sweep,)),
         "spectrum": (F.spectrum_convergence, (bundle.spectrum,)),
         "hankel": (F.hankel_accuracy, (bundle.hankel,)),
-    }
-    out = {}
-    for i, (name, (fn, args)) in enumerate(jobs.items()):
-        out[name] = F.draw(fn.__name__, fn, args, folder, cache)
-        tick("figures", i + 1, len(jobs))
-    return out
+    }  # each function writes figures/<F.STEMS[fn]>.pdf
+    out, wp = {}, None
+    # drawing costs seconds per figure: one process per core
+    with ProcessPoolExecutor(max_workers=min(len(jobs), os.cpu_count() or 1)) as pool:
+        futures = {pool.submit(F.draw, F.STEMS[fn.__name__], fn, args, folder, cache): name
+                   for name, (fn, args) in jobs.items()}
+        if bundle.precision is not None:
+            wp = pool.submit(F.draw_many, "work_precision", _work_precision_diagrams,
+                             (bundle.precision,), folder, cache)
+        for i, future in enumerate(as_completed(futures)):
+            out[futures[future]] = future.result()
+            tick("figures", i + 1, len(jobs))
+        written = wp.result() if wp else None
+    return out, written
 
 
 def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
@@ -231,8 +274,8 @@ def write_report(bundle, out: pathlib.Path, title: str | None = None, build: boo
     times: dict[str, float] = {}
     start = time.perf_counter()
     tick("figures", 0, 6)
-    figs = _figures(bundle, out, figure_cache, tick)
-    wp, wp_note = _work_precision(bundle, out)
+    figs, written = _figures(bundle, out, figure_cache, tick)
+    wp, wp_note = _work_precision(bundle, out, written)
     times["figures"] = time.perf_counter() - start
     tables = _csv_tables(bundle, out, None, exponent_rows(bundle))
     tex = render(TEMPLATE, **context(bundle, title or DEFAULT_TITLE, figs, wp, wp_note, times))

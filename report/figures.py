@@ -32,9 +32,12 @@ LABELS = {"A_max": "A_max (displacement)", "v_max": "v_max (grain velocity)",
 VERDICT_COLORS = {"agrees": "#2ca02c", "tension": "#ffbf00", "disagrees": "#d62728",
                   "no-signal": "#bbbbbb"}
 DPI = 150
+STEMS = {"snapshots": "fig1_snapshots", "leading_peaks": "fig2_leading_peaks",
+         "exponents_vs_p": "fig3_exponents", "regime_map": "regime_map",
+         "spectrum_convergence": "spectrum_convergence", "hankel_accuracy": "hankel_accuracy"}
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7,
-                     "figure.dpi": DPI, "savefig.bbox": "tight", "pdf.fonttype": 42,
-                     "axes.formatter.use_mathtext": False})
+                     "figure.dpi": DPI, "pdf.fonttype": 42,
+                     "axes.formatter.use_mathtext": False, "savefig.bbox": None})
 
 
 def _plain_log(ax, which: str = "xy", fmt: str = "g") -> None:
@@ -95,7 +98,7 @@ def _finish(fig, folder, name, header, rows) -> Figure:
 def snapshots(data: dict, folder: pathlib.Path) -> Figure:
     """Fig. 1: (a) displacement and (b) grain velocity along the chain at a few times."""
     n = np.asarray(data["grain"])
-    fig, axes = plt.subplots(2, 1, figsize=(6.2, 4.6), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(6.2, 4.6), sharex=True, layout="constrained")
     for t, u, v in zip(data["snapshot_t"], data["snapshot_u"], data["snapshot_v"], strict=True):
         axes[0].plot(n, u, lw=0.8, label=f"t = {t:.4g}")
         axes[1].plot(n, v, lw=0.8)
@@ -107,7 +110,7 @@ def snapshots(data: dict, folder: pathlib.Path) -> Figure:
     axes[0].legend(loc="upper right", ncol=2)
     header = ["grain"] + [f"{q}_t={t:.6g}" for q in ("u", "v") for t in data["snapshot_t"]]
     cols = [n] + list(data["snapshot_u"]) + list(data["snapshot_v"])
-    return _finish(fig, folder, "fig1_snapshots", header, zip(*cols, strict=True))
+    return _finish(fig, folder, STEMS["snapshots"], header, zip(*cols, strict=True))
 
 
 def leading_peaks(data: dict, fits: dict, paper: dict, folder: pathlib.Path) -> Figure:
@@ -127,13 +130,14 @@ def leading_peaks(data: dict, fits: dict, paper: dict, folder: pathlib.Path) -> 
             ax.loglog(hf, y0 * (hf / mid) ** paper[name], "--", lw=1,
                       label=f"paper's slope {paper[name]:g}")
         ax.set_xlabel("depth h (grain)")
+        ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
         _plain_log(ax)
         ax.set_title(LABELS[name])
-        ax.legend(loc="lower left")
+        ax.legend(loc="upper right" if name == "A_max" else "lower left")
         rows += [[name, a, b, fit["prefactor"] * a ** fit["exponent"]
                   if fit["h_min"] <= a <= fit["h_max"] else ""] for a, b in zip(h, y, strict=True)]
     axes[0].set_ylabel("leading peak")
-    return _finish(fig, folder, "fig2_leading_peaks", ["observable", "h", "value", "fit"], rows)
+    return _finish(fig, folder, STEMS["leading_peaks"], ["observable", "h", "value", "fit"], rows)
 
 
 # --- Fig. 3 and the regime map --------------------------------------------------------------
@@ -178,7 +182,7 @@ def exponents_vs_p(sweep: list, theory: dict, paper_fits: dict, folder: pathlib.
     fig.legend(handles, labels, loc="outside lower center", ncol=3)
     header = ["p", "v_i", "observable", "exponent", "stat_err", "sys_err", "theory_paper",
               "theory_lattice_dispersion", "z", "verdict"]
-    return _finish(fig, folder, "fig3_exponents", header, rows)
+    return _finish(fig, folder, STEMS["exponents_vs_p"], header, rows)
 
 
 def _num(x) -> float:
@@ -208,7 +212,8 @@ def regime_map(sweep: list, folder: pathlib.Path) -> Figure:
     handles = [plt.Line2D([], [], marker="s", ls="", color=c, label=k)
                for k, c in VERDICT_COLORS.items()]
     fig.legend(handles=handles, loc="outside upper center", ncol=4)
-    return _finish(fig, folder, "regime_map", ["p", "v_i", "observable", "z", "verdict"], rows)
+    header = ["p", "v_i", "observable", "z", "verdict"]
+    return _finish(fig, folder, STEMS["regime_map"], header, rows)
 
 
 # --- numerics -------------------------------------------------------------------------------
@@ -230,7 +235,8 @@ def spectrum_convergence(spectrum: dict, folder: pathlib.Path) -> Figure:
         ax.legend(loc="best")
         _plain_log(ax, "x")
         _plain_log(ax, "y", ".0e")
-    return _finish(fig, folder, "spectrum_convergence", ["p", "quantity", "N", "error"], rows)
+    header = ["p", "quantity", "N", "error"]
+    return _finish(fig, folder, STEMS["spectrum_convergence"], header, rows)
 
 
 def hankel_accuracy(hankel: dict, folder: pathlib.Path) -> Figure:
@@ -262,7 +268,8 @@ def hankel_accuracy(hankel: dict, folder: pathlib.Path) -> Figure:
         ax.set_ylabel("p", fontsize=7)
     if image is not None:
         fig.colorbar(image, ax=axes, shrink=0.8, label="certified correct digits")
-    return _finish(fig, folder, "hankel_accuracy", ["evaluator", "p", "nu", "x", "digits"], rows)
+    header = ["evaluator", "p", "nu", "x", "digits"]
+    return _finish(fig, folder, STEMS["hankel_accuracy"], header, rows)
 
 
 # --- reuse of drawn figures ------------------------------------------------------------------
@@ -287,6 +294,8 @@ def draw(name: str, fn, args: tuple, folder: pathlib.Path,
             _copy_atomic(src, folder / getattr(fig, ext))
         return fig
     fig = fn(*args, folder)
+    if fig.name != name:
+        raise ValueError(f"{fn.__name__} wrote {fig.name}, expected {name}")
     cache.mkdir(parents=True, exist_ok=True)
     for ext, dst in stored.items():
         _copy_atomic(folder / getattr(fig, ext), dst)
@@ -303,3 +312,24 @@ def _copy_atomic(src: pathlib.Path, dst: pathlib.Path) -> None:
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+def draw_many(name: str, fn, args: tuple, folder: pathlib.Path,
+              cache: pathlib.Path | None = None) -> list[str]:
+    """Like ``draw`` for a function that writes several files and returns their paths
+    (relative to ``folder``); the set is kept in ``cache`` under one key."""
+    if cache is None:
+        return fn(*args, folder)
+    store = cache / f"{name}-{_key(name, args)}"
+    manifest = store / "files.json"
+    if manifest.exists():
+        files = json.loads(manifest.read_text())
+        if all((store / f).exists() for f in files):
+            for f in files:
+                _copy_atomic(store / f, folder / f)
+            return files
+    files = fn(*args, folder)
+    for f in files:
+        _copy_atomic(folder / f, store / f)
+    write_atomic(manifest, json.dumps(files))
+    return files

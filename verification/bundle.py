@@ -33,14 +33,19 @@ from verification.sweep import DEFAULT_P, regime_summary, sweep
 
 Progress = Callable[[str, int, int], None]
 
-FULL = dict(ps=DEFAULT_P, vis=(1e-3, 0.1), N=2000)  # v_i of the needs-numerics claims
-QUICK = dict(ps=(1.0, 1.5, 2.0, 3.0), vis=(1e-3, 0.1), N=500)  # for tests: seconds
+# The sweep: {v_i: p values}.  v_i = 0.1 is the paper's impulse, on sweep's full p grid;
+# v_i = 1e-3 (linear, verification/verdicts.py's LINEAR_VI) on every second p and 1.25, 1.75,
+# the p of the Fig. 3 claims' requests (theory/checks.py): the verdicts then reuse the sweep.
+FULL = dict(grid={0.1: DEFAULT_P, 1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))},
+            N=2000)
+QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 FIG1_DEPTHS = (0.1, 0.25, 0.4, 0.55, 0.7)  # of N: where the front is in each Fig. 1 snapshot
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
 HANKEL_X = tuple(10.0**k for k in range(-10, 17)) + (2.5e15,)
 THEORY_CURVE_POINTS = 101
+PRECISION_REPEAT = 2  # granaudit precision's default: its cached document is reused
 PACKAGES = ("numpy", "scipy", "sympy", "mpmath", "numba", "matplotlib", "python-flint",
             "jinja2", "rich")
 
@@ -310,20 +315,24 @@ def hankel_job(ps, xs) -> dict:
     return m
 
 
-def precision_studies(quick: bool) -> dict | None:
-    """verification/precision.py's studies where it exists (None when absent)."""
+def precision_studies(cache: Cache, quick: bool) -> dict | None:
+    """The work-precision document of verification/precision.py (None where it is absent).
+
+    The full study is used when ``granaudit precision`` has cached it; otherwise the quick
+    study is run (after the sweep: its wall times need a quiet machine) and cached under the
+    same key as ``granaudit precision --quick``.
+    """
     try:
         precision = importlib.import_module("verification.precision")
     except ImportError:
         return None
-    for name in ("collect", "studies", "run_studies", "all_studies"):
-        fn = getattr(precision, name, None)
-        if callable(fn):
-            try:
-                return {"function": name, "studies": fn(quick=quick)}
-            except TypeError:
-                return {"function": name, "studies": fn()}
-    return None
+    for q in (True,) if quick else (False, True):
+        hit = cache.get("precision", quick=q, repeat=PRECISION_REPEAT)
+        if hit is not None:
+            return hit
+    doc = _plain(precision.precision_document(True, PRECISION_REPEAT))
+    cache.put("precision", doc, quick=True, repeat=PRECISION_REPEAT)
+    return doc
 
 
 # --- provenance -------------------------------------------------------------------------------
@@ -372,12 +381,23 @@ def provenance(settings: dict) -> dict:
 
 # --- collect ----------------------------------------------------------------------------------
 
-def _sweep_stage(stages: _Stages, grid: dict, executor: Executor) -> list:
+def _sweep_all(plan: dict, executor: Executor, cache: Cache, progress=None) -> list:
+    """verification/sweep.py over ``plan["grid"]`` = {v_i: p values}, v_i ascending."""
+    total = sum(len(ps) for ps in plan["grid"].values())
+    out: list = []
+    for v_i in sorted(plan["grid"]):
+        offset = len(out)
+        tick = (lambda d, _t, o=offset: progress(o + d, total)) if progress else None
+        out += sweep(plan["grid"][v_i], (v_i,), plan["N"], executor=executor, cache=cache,
+                     progress=tick)
+    return out
+
+
+def _sweep_stage(stages: _Stages, plan: dict, executor: Executor) -> list:
     tick = lambda d, t: stages.tick("sweep", d, t)  # noqa: E731
-    return stages.run("sweep", lambda: sweep(grid["ps"], grid["vis"], grid["N"],
-                                             executor=executor, cache=stages.scratch,
-                                             progress=tick),
-                      ps=list(grid["ps"]), vis=list(grid["vis"]), N=grid["N"])
+    grid = {v: list(ps) for v, ps in plan["grid"].items()}
+    return stages.run("sweep", lambda: _sweep_all(plan, executor, stages.scratch, tick),
+                      grid=grid, N=plan["N"])
 
 
 def _background(fn, *args):
@@ -406,8 +426,10 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
     """Gather every result of the report; the simulations run in a process pool while the
     symbolic audit runs here.  ``quick``: a small grid at N = 500, needs-numerics undecided."""
     grid = QUICK if quick else FULL
-    settings = {"quick": quick, "p": list(grid["ps"]), "v_i": list(grid["vis"]),
-                "N": grid["N"], "figure_p": FIG_P, "figure_v_i": FIG_VI}
+    settings = {"quick": quick, "p": sorted({p for ps in grid["grid"].values() for p in ps}),
+                "v_i": sorted(grid["grid"]), "N": grid["N"], "figure_p": FIG_P,
+                "figure_v_i": FIG_VI,
+                "grid": {f"{v:g}": list(ps) for v, ps in sorted(grid["grid"].items())}}
     start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="granaudit-") as tmp:
         scratch = cache or Cache(tmp)  # without a cache, the sweep and verdicts share this
@@ -439,7 +461,11 @@ def _collect(stages: _Stages, grid: dict, settings: dict, quick: bool, workers) 
         formulas = stages.run("exponents", exponent_formulas, points=THEORY_CURVE_POINTS)
         results = swept()
         done = {name: join() for name, join in later.items()}
-        precision = stages.run("precision", lambda: precision_studies(quick), quick=quick)
+        t0 = time.perf_counter()
+        stages.tick("precision", 0, 1)
+        precision = precision_studies(scratch, quick)
+        stages.timings["precision"] = [time.perf_counter() - t0, False]
+        stages.tick("precision", 1, 1)
     finally:
         pool.shutdown(wait=False, cancel_futures=True)
     return Bundle(settings=settings, audit=doc["audit"], numeric_results=doc["numeric_results"],
