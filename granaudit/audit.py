@@ -1,4 +1,8 @@
-"""``granaudit audit``: every claim of the paper with its computed verdict (theory/audit.py)."""
+"""``granaudit audit``: every claim of the paper with its computed verdict (theory/audit.py).
+
+``--numerics`` lets the harness decide the ``needs-numerics`` claims (the paper's fitted
+exponents, Fig. 3) from simulations, cached (verification/verdicts.py).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,9 @@ from theory.verdict import STYLES
 
 
 def add_arguments(parser) -> None:
-    """No options beyond ``--json`` (added by the dispatcher)."""
+    parser.add_argument("--numerics", action="store_true",
+                        help="decide the needs-numerics claims by simulation (cached)")
+    parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
 
 
 def run(args) -> int:
@@ -15,6 +21,16 @@ def run(args) -> int:
     from theory.audit import run_audit
 
     audit = run_audit()
+    if args.numerics:
+        from granaudit.sweep import progress_bar
+        from verification.cache import Cache
+        from verification.verdicts import numeric_results
+
+        bar, tick = progress_bar("simulating the needs-numerics claims")
+        with bar:
+            results = numeric_results(audit.to_json()["claims"], cache=Cache(args.cache_dir),
+                                      progress=tick)
+        audit = run_audit(results)
     if args.json:
         emit_json(audit.to_json())
         return 0

@@ -22,17 +22,24 @@ def test_fig3_fit_holds_only_when_every_point_agrees():
     assert not verdicts._fig3_fit(req, nan)["holds"]  # no signal is no agreement
 
 
-def test_fig3_deviation_needs_velocity_to_deviate_more_and_reports_the_cause():
+def test_fig3_deviation_needs_velocity_to_deviate_more():
     req = {"p_values": [3.0, 6.0], "observables": ["A_max", "v_max"], "v_i": 0.1}
+    res = {(3.0, 0.1): fake(1, 4), (6.0, 0.1): fake(2, 9)}
+    assert verdicts._fig3_deviation(req, res)["holds"]
+    res[(6.0, 0.1)] = fake(9, 4)
+    assert not verdicts._fig3_deviation(req, res)["holds"]
+
+
+def test_nonlinearity_as_the_cause_needs_the_deviation_to_vanish_when_linear():
+    req = {"p_values": [3.0, 6.0], "observables": ["v_max"], "v_i": 0.1, "cause": "x"}
     lin = verdicts.LINEAR_VI
     res = {(3.0, 0.1): fake(1, 4), (6.0, 0.1): fake(2, 9), (3.0, lin): fake(0, 0.5),
            (6.0, lin): fake(0, 1.0)}
-    out = verdicts._fig3_deviation(req, res)
+    out = verdicts._fig3_cause(req, res)
     assert out["holds"] and "vanishes" in out["evidence"]
     res[(6.0, lin)] = fake(0, 8.0)
-    assert "persists" in verdicts._fig3_deviation(req, res)["evidence"]
-    res[(6.0, 0.1)] = fake(9, 4)
-    assert not verdicts._fig3_deviation(req, res)["holds"]
+    out = verdicts._fig3_cause(req, res)
+    assert not out["holds"] and "persists" in out["evidence"]
 
 
 @pytest.mark.slow

@@ -872,6 +872,17 @@ def _fig3_dev(c, claims):
     return _fig3(c, claims, [sp.Rational(5, 2), 3, 4, 5, 6])
 
 
+@check("text:fig3-cause")
+def _fig3_cause(c, claims):
+    """Nonlinearity as the cause: only a run at an impulse weak enough to be linear can tell."""
+    ps = [sp.Rational(5, 2), 3, 4, 5, 6]
+    req = {"observables": list(c.asserted["observables"]), "p_values": [float(q) for q in ps],
+           "v_i": 0.1, "N": 2000, "cause": c.asserted["cause"], "theory": "paper"}
+    return _v(c, "needs-numerics", "a deviation caused by nonlinearity must vanish as v_i -> 0, "
+              "where eq. 1 is linear to first order; decided by simulating the same p at a "
+              "weak impulse (harness)", rules=("compare",), numeric=req)
+
+
 def lattice_summary() -> str:
     """One line on the auditor's alternative derivation."""
     b = broadening()

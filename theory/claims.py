@@ -243,6 +243,11 @@ def _claims() -> list[Claim]:
               r"For large " "\n" r"values of $p$, the deviation from theory occurs especially in "
               r"grain velocity.",
               {"observables": ("A_max", "v_max"), "p_min": 2}, "fit"))
+    add(Claim("text:fig3-cause", "text:simulation-results",
+              r"This is understandable " "\n"
+              r"because nonlinearity becomes stronger as $p$ increases and grain velocity "
+              r"contains more " "\n" r"nonlinearity than displacement.",
+              {"observables": ("v_max",), "p_min": 2, "cause": "nonlinearity"}, "statement"))
     return c
 
 

@@ -10,9 +10,11 @@ into the results ``theory.audit.run_audit`` takes:
   listed observable agrees with theory, |z| < FIT_Z, at every listed p;
 * "for large values of p, the deviation from theory occurs especially in grain
   velocity" -> holds when at every listed p the grain velocity deviates more than the
-  displacement, |z_v| > |z_A|, and deviates, |z_v| >= FIT_Z, at the largest.  The paper's
-  reason, nonlinearity, is tested beside it: the same scenes at the weak impulse
-  LINEAR_VI, where nonlinearity is negligible, must then agree.
+  displacement, |z_v| > |z_A|, and deviates, |z_v| >= FIT_Z, at the largest;
+* "this is understandable because nonlinearity becomes stronger as p increases" -> a
+  deviation caused by nonlinearity vanishes as v_i -> 0: holds when at the weak impulse
+  LINEAR_VI, where the chain is linear, the deviation at the largest p falls below FIT_Z
+  (or to less than half of its size at the paper's impulse).
 """
 
 from __future__ import annotations
@@ -60,14 +62,22 @@ def _fig3_deviation(req, results) -> dict:
     zv = {p: abs(_z(results, p, v_i, "v_max")) for p in ps}
     za = {p: abs(_z(results, p, v_i, "A_max")) for p in ps}
     holds = all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= FIT_Z
-    weak = {p: abs(_z(results, p, LINEAR_VI, "v_max")) for p in ps}
-    cause = ("persists" if weak[ps[-1]] >= FIT_Z else "vanishes")
     return {"holds": holds, "evidence": (
         f"|z_v| vs |z_A| at p = {', '.join(f'{p:g}' for p in ps)}: "
-        + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps)
-        + f"; at v_i = {LINEAR_VI:g} (linear) the v_max deviation {cause} "
-        f"(|z| = {weak[ps[-1]]:.1f} at p = {ps[-1]:g}), so the paper's cause, "
-        f"nonlinearity, {'does not' if cause == 'persists' else 'may'} explain it")}
+        + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps))}
+
+
+def _fig3_cause(req, results) -> dict:
+    """Nonlinearity as the cause: the deviation must vanish at a linear impulse."""
+    ps, name = sorted(req["p_values"]), req["observables"][0]
+    strong = {p: _z(results, p, req["v_i"], name) for p in ps}
+    weak = {p: _z(results, p, LINEAR_VI, name) for p in ps}
+    top = ps[-1]
+    holds = abs(weak[top]) < FIT_Z or abs(weak[top]) < 0.5 * abs(strong[top])
+    return {"holds": holds, "evidence": (
+        f"{name} z at v_i = {req['v_i']:g} / at v_i = {LINEAR_VI:g} (linear): "
+        + ", ".join(f"p={p:g}: {strong[p]:+.1f}/{weak[p]:+.1f}" for p in ps)
+        + f"; the deviation {'vanishes' if holds else 'persists'} without nonlinearity")}
 
 
 def numeric_results(claims: list[dict], executor=None, cache=None, progress=None) -> dict:
@@ -82,7 +92,9 @@ def numeric_results(claims: list[dict], executor=None, cache=None, progress=None
                 results[(r["scene"]["p"], v_i)] = r
     out = {}
     for cid, req in requests.items():
-        if "observables" in req:
+        if "cause" in req:
+            out[cid] = _fig3_cause(req, results)
+        elif "observables" in req:
             decide = _fig3_deviation if min(req["p_values"]) > 2 else _fig3_fit
             out[cid] = decide(req, results)
         else:
