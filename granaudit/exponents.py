@@ -10,7 +10,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--p", type=float, default=1.5, help="contact exponent (default 1.5)")
     parser.add_argument("--vi", type=float, default=0.1, help="impulse (default 0.1)")
     parser.add_argument("--N", type=int, default=2000, help="grains (default 2000)")
-    parser.add_argument("--integrator", default=INTEGRATOR, help=f"default {INTEGRATOR}")
+    parser.add_argument("--integrator", default=None,
+                        help=f"default {INTEGRATOR}; with --accuracy: the frontier's pick")
+    parser.add_argument("--accuracy", type=float, default=None,
+                        help="relative trajectory error to meet: the plan picks integrator and "
+                             "dt from numerics/frontier.json (default: none, the harness step)")
 
 
 def _fmt(x: float, digits: int = 4) -> str:
@@ -30,8 +34,10 @@ def verdict_style(row) -> str | None:
 def run(args) -> int:
     from numerics.scene import Scene
 
-    Scene(p=args.p, v_i=args.vi, N=args.N, integrator=args.integrator)  # validates
-    doc = measure_exponents(args.p, args.vi, args.N, args.integrator)
+    integrator = args.integrator or ("auto" if args.accuracy is not None else INTEGRATOR)
+    Scene(p=args.p, v_i=args.vi, N=args.N, integrator=integrator,
+          accuracy=args.accuracy)  # validates
+    doc = measure_exponents(args.p, args.vi, args.N, integrator, accuracy=args.accuracy)
     if args.json:
         emit_json(doc)
         return 0

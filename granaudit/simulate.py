@@ -29,8 +29,13 @@ def add_arguments(parser) -> None:
     parser.add_argument("--p", type=float, default=d.p, help="contact exponent (default 1.5)")
     parser.add_argument("--vi", type=float, default=d.v_i, help="impulse of the top grain")
     parser.add_argument("--N", type=int, default=d.N, help="number of grains")
-    parser.add_argument("--integrator", default=d.integrator,
-                        help=f"one of {', '.join(INTEGRATORS)}")
+    parser.add_argument("--integrator", default=None,
+                        help=f"one of {', '.join(INTEGRATORS)} (default {d.integrator}; with "
+                             "--accuracy: the frontier's pick)")
+    parser.add_argument("--accuracy", type=float, default=None,
+                        help="relative trajectory error to meet: the plan picks the cheapest "
+                             "integrator and dt from numerics/frontier.json (default: none, "
+                             "the integrator's registered step)")
     parser.add_argument("--dt", type=float, default=None, help="time step (default: planned)")
     parser.add_argument("--t-end", type=float, default=None, help="end time (default: planned)")
     parser.add_argument("--record", type=str, default=None, help="grains to record, 1-based")
@@ -40,7 +45,9 @@ def add_arguments(parser) -> None:
 
 
 def scene_of(args) -> Scene:
-    return Scene(p=args.p, v_i=args.vi, N=args.N, integrator=args.integrator, dt=args.dt,
+    integrator = args.integrator or ("auto" if args.accuracy is not None else Scene.integrator)
+    return Scene(p=args.p, v_i=args.vi, N=args.N, integrator=integrator, dt=args.dt,
+                 accuracy=args.accuracy,
                  t_end=args.t_end, record=grain_list(args.record) if args.record else None,
                  window=not args.no_window)
 

@@ -97,16 +97,31 @@ def default_record(N: int) -> tuple[int, ...]:
     return tuple(int(n) for n in grains)
 
 
+def frontier_choice(scene: Scene):
+    """The frontier's (integrator, step) for ``scene.accuracy`` (numerics/frontier.py);
+    None without an accuracy, or when integrator and dt are both given (they win)."""
+    if scene.accuracy is None or (scene.integrator != "auto" and scene.dt is not None):
+        return None
+    from numerics.frontier import choose
+
+    return choose(scene.accuracy, None if scene.integrator == "auto" else scene.integrator)
+
+
 def make_plan(scene: Scene) -> Plan:
     """Choose dt, end time, sampling, recorded grains and window for ``scene``."""
     law = ContactLaw.of(scene)
-    scheme = INTEGRATORS[scene.integrator]
+    choice = frontier_choice(scene)
+    scheme = INTEGRATORS[choice.method if choice else scene.integrator]
     record = scene.record or default_record(scene.N)
     w_max = omega_max(scene, law)
-    reasons = []
+    reasons = [choice.reason] if choice else []
     if scene.dt is not None:
         dt = scene.dt
         reasons.append(f"dt = {dt:g} as asked")
+    elif choice is not None and choice.knob == "dt_omega":
+        dt = choice.value / w_max
+        reasons.append(f"dt = {choice.value:.4g}/omega_max, omega_max = {w_max:.4g} "
+                       "(from the frontier)")
     else:
         dt = scheme.dt_factor / w_max
         reasons.append(f"dt = {scheme.dt_factor:g}/omega_max, omega_max = 2 sqrt(mu_max/m) = "
@@ -143,6 +158,7 @@ def make_plan(scene: Scene) -> Plan:
         energy_every=ENERGY_EVERY,
         t_end=steps * dt, record=tuple(record), snapshot_rows=rows, window=window,
         omega_max=w_max, t_front_deepest=t_front,
-        rtol=DOP853_RTOL if scheme.family == "dop853" and scene.dt is None else None,
+        rtol=((choice.value if choice and choice.knob == "rtol" else DOP853_RTOL)
+              if scheme.family == "dop853" and scene.dt is None else None),
         reasons=tuple(reasons),
     )

@@ -39,10 +39,10 @@ Z_AGREE, Z_TENSION = 2.0, 4.0  # |z| below: agrees; below Z_TENSION: tension; el
 
 
 def harness_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
-                  dt: float | None = None) -> Scene:
+                  dt: float | None = None, accuracy: float | None = None) -> Scene:
     """The baseline scene: grains recorded geometrically down to DEEPEST N, snapshots."""
-    probe = Scene(p=p, v_i=v_i, N=N, integrator=integrator, dt=dt)
-    if dt is None and integrator in DT_OMEGA:
+    probe = Scene(p=p, v_i=v_i, N=N, integrator=integrator, dt=dt, accuracy=accuracy)
+    if dt is None and accuracy is None and integrator in DT_OMEGA:
         dt = DT_OMEGA[integrator] / make_plan(probe).omega_max
     t0 = front_time(probe, max(2.0, N * RANGE_VARIANTS[0][0]))
     snaps = tuple(float(t) for t in np.geomspace(t0, front_time(probe, DEEPEST * N), SNAPSHOTS))
@@ -140,13 +140,16 @@ def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
 
 
 def measure_exponents(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
-                      dt: float | None = None, theory: dict | None = None) -> dict:
+                      dt: float | None = None, theory: dict | None = None,
+                      accuracy: float | None = None) -> dict:
     """Run the baseline and variant scenes and fit; the `granaudit exponents` document.
 
     ``theory=False`` leaves out the comparison (the sweep adds it in the parent).
+    ``accuracy``: the plan picks the step (and with integrator "auto" the integrator) from
+    the frontier (numerics/frontier.py); the variants keep that integrator.
     """
     start = time.perf_counter()
-    base = harness_scene(p, v_i, N, integrator, dt)
+    base = harness_scene(p, v_i, N, integrator, dt, accuracy)
     runs = {"base": simulate(base)}
     plan = runs["base"].plan
     for key, scene in variant_scenes(base, plan.dt, plan.t_end).items():
@@ -155,8 +158,8 @@ def measure_exponents(p: float, v_i: float, N: int = 2000, integrator: str = INT
     if theory is not False:
         result = compare(result, theory or theory_exponents(p))
     return {
-        "scene": dict(p=p, v_i=v_i, N=N, integrator=integrator, dt=plan.dt,
-                      t_end=plan.t_end, eta=base.eta),
+        "scene": dict(p=p, v_i=v_i, N=N, integrator=plan.integrator, dt=plan.dt,
+                      t_end=plan.t_end, eta=base.eta, accuracy=accuracy),
         "fit_range": [FIT_RANGE[0] * N, FIT_RANGE[1] * N],
         "observables": result,
         "energy_drift_rel": runs["base"].energy_drift_rel,
