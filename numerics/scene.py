@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-P_RANGE = (0.5, 20.0)  # contact exponents supported (the paper's are 1 <= p <= 6)
+P_RANGE = (0.5, 1e6)  # contact exponents supported (the paper's are 1 <= p <= 6)
 V_I_MAX = 1e3  # |v_i|: 1 already opens contacts; beyond 1e3 the chain flies apart
 
 
