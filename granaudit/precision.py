@@ -63,6 +63,8 @@ def run(args) -> int:
     if args.write_frontier:
         from verification import frontier
 
+        doc["frontier"]["made_by"] = ("granaudit precision --write-frontier"
+                                      + (" --quick" if args.quick else ""))
         doc["frontier_written"] = str(frontier.write(doc["frontier"]))
     if args.out:
         doc["written"] = write_outputs(doc, args.out)
@@ -78,8 +80,10 @@ def run(args) -> int:
                  _fmt(pt.get("err_traj")), _fmt(pt.get("err_obs")), _fmt(pt.get("err_exp"))]
                 for r in doc["studies"] for pt in r["points"]])
     sp = doc["speedup_detail"]
+    fe = doc["speedup_force_evals"]["ratio"]
     emit_table(f"wall time of gear / best other method at equal exponent error (paper's "
-               f"scene); headline {_fmt(sp['ratio'], '.2f')} at gear's registered step",
+               f"scene); headline {_fmt(sp['ratio'], '.2f')} at gear's registered step "
+               f"({_fmt(fe, '.2f')} in force evaluations)",
                ["err_exp", "gear dt omega", "gear s", "best", "best s", "ratio"],
                [[_fmt(lv["err"]), _fmt(lv["gear_dt_omega"], ".3g"),
                  _fmt(lv["gear_wall_s"], ".3f"), lv["best"], _fmt(lv["best_wall_s"], ".3f"),

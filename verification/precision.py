@@ -87,7 +87,7 @@ LADDERS = {  # values 1.5/m or 0.25/j (COMMON_TAU); 0.05, 0.02: the registered s
 HARD_DOP853 = (1e-6,)  # dop853 (scipy, whole chain) is ~10x dearer: one tolerance there
 QUICK_LADDERS = {
     "verlet": (0.25, 0.125, 0.0625), "forest_ruth": (0.5, 0.25), "pefrl": (0.5, 0.25, 0.125),
-    "gear": (0.25, 0.0625, 0.03125), "dop853": (1e-6, 1e-9),
+    "gear": (0.25, 0.0625), "dop853": (1e-8,),
 }
 REPEAT_BELOW = 2.0  # s: shorter runs are timed best-of-repeat, longer ones once
 
@@ -334,19 +334,19 @@ def integrator_studies(quick: bool = False, repeat: int = 2,
 # ---------------------------------------------------------------------------------------
 
 
-def _curve(row: dict, key: str) -> tuple[np.ndarray, np.ndarray]:
-    """(log err, log wall) of a method's points, sorted by error, errors > 0 only."""
-    pts = sorted((pt[key], pt["wall_s"]) for pt in row["points"]
+def _curve(row: dict, key: str, cost: str) -> tuple[np.ndarray, np.ndarray]:
+    """(log err, log cost) of a method's points, sorted by error, errors > 0 only."""
+    pts = sorted((pt[key], pt[cost]) for pt in row["points"]
                  if "failed" not in pt and 0 < pt[key] < math.inf)
     return np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
 
 
-def wall_at(row: dict, err: float, key: str = "err_exp") -> float:
-    """Wall time at ``err`` by log-log interpolation inside the measured range, else NaN.
+def wall_at(row: dict, err: float, key: str = "err_exp", cost: str = "wall_s") -> float:
+    """Cost at ``err`` by log-log interpolation inside the measured range, else NaN.
 
-    Past the finest point the cheapest measured point still reaching ``err`` is used.
+    Past the coarsest point the cheapest measured point still reaching ``err`` is used.
     """
-    le, lw = _curve(row, key)
+    le, lw = _curve(row, key, cost)
     if len(le) == 0 or math.log(err) < le[0]:
         return math.nan
     if math.log(err) >= le[-1]:
@@ -356,28 +356,30 @@ def wall_at(row: dict, err: float, key: str = "err_exp") -> float:
     return min(interp, float(np.exp(min(walls))))
 
 
-def speedup_vs_gear(rows: list[dict], scene: str = "paper", key: str = "err_exp") -> dict:
-    """wall(gear)/wall(best other method) at equal error, at the error of each gear point;
-    the headline ``ratio`` is at gear's registered step (how the paper's scheme runs here)."""
+def speedup_vs_gear(rows: list[dict], scene: str = "paper", key: str = "err_exp",
+                    cost: str = "wall_s") -> dict:
+    """cost(gear)/cost(best other method) at equal error, at the error of each gear point;
+    the headline ``ratio`` is at gear's registered step (how the paper's scheme runs here).
+    ``cost``: wall_s, or force_evals (machine-independent, DiffEqDevTools' second cost)."""
     mine = {r["method"]: r for r in rows if r["scene"] == scene}
     levels = []
     for pt in mine["gear"]["points"]:
         if "failed" in pt or not 0 < pt[key] < math.inf:
             continue
-        others = {m: wall_at(r, pt[key], key) for m, r in mine.items() if m != "gear"}
+        others = {m: wall_at(r, pt[key], key, cost) for m, r in mine.items() if m != "gear"}
         others = {m: w for m, w in others.items() if math.isfinite(w)}
         if not others:
             continue
         best = min(others, key=others.get)
-        levels.append(dict(err=pt[key], gear_dt_omega=pt["dt_omega"], gear_wall_s=pt["wall_s"],
+        levels.append(dict(err=pt[key], gear_dt_omega=pt["dt_omega"], gear_wall_s=pt[cost],
                            best=best, best_wall_s=others[best],
-                           ratio=pt["wall_s"] / others[best]))
+                           ratio=pt[cost] / others[best]))
     if not levels:
-        return dict(ratio=math.nan, levels=[], measure=key, scene=scene)
+        return dict(ratio=math.nan, levels=[], measure=key, scene=scene, cost=cost)
     default = INTEGRATORS["gear"].dt_factor
     head = min(levels, key=lambda lv: abs(math.log(lv["gear_dt_omega"] / default)))
     return dict(ratio=head["ratio"], at=head, levels=levels, measure=key, scene=scene,
-                max_ratio=max(lv["ratio"] for lv in levels))
+                cost=cost, max_ratio=max(lv["ratio"] for lv in levels))
 
 
 # ---------------------------------------------------------------------------------------
@@ -484,14 +486,18 @@ def precision_document(quick: bool = False, repeat: int = 2,
         progress("linear modal solution against stepping")
     linear = linear_study(quick)
     tab = frontier.table(studies, "granaudit precision" + (" --quick" if quick else ""))
+    if progress:
+        progress("defaults checked on a fresh run")
+    checked = check_defaults(tab, frontier.ACCURACIES, N=QUICK_N if quick else None)
     detail = speedup_vs_gear(studies)
     return dict(
         studies=studies,
         speedup_vs_gear=detail["ratio"],
         speedup_detail=detail,
         speedup_traj=speedup_vs_gear(studies, key="err_traj"),
+        speedup_force_evals=speedup_vs_gear(studies, cost="force_evals"),
         orders={f"{r['scene']}/{r['method']}": r["observed_order"] for r in studies},
-        defaults=frontier.defaults(tab),
+        defaults=frontier.defaults(tab) | dict(checked=checked),
         frontier=tab,
         evaluators=evals,
         linear_vs_nonlinear=linear,
@@ -509,11 +515,12 @@ CHECK_SPAN = 10  # common grid 10x coarser for the check: the chosen step shrink
 
 
 def check_accuracy(study: StudyScene, accuracy: float, N: int | None = None) -> dict:
-    """Run the frontier's choice for ``accuracy`` on a fresh scene and measure its err_traj.
+    """Run the plan's choice for ``accuracy`` (integrator "auto", numerics/frontier.json)
+    on a fresh scene and measure its errors.
 
-    The plan's choice (integrator "auto") is run on a common grid CHECK_SPAN times coarser
-    than the study's, so the commensurate step is within a few per cent of the chosen one
-    (and never larger); the point records both.
+    The choice is run on a common grid CHECK_SPAN times coarser than the study's, so the
+    commensurate step is within a few per cent of the chosen one (never larger); the
+    result records both.
     """
     grid = common_grid(study, N, CHECK_SPAN)
     plan = make_plan(dataclasses.replace(grid.scene, accuracy=accuracy, integrator="auto",
@@ -521,8 +528,29 @@ def check_accuracy(study: StudyScene, accuracy: float, N: int | None = None) -> 
     knob = plan.rtol if INTEGRATORS[plan.integrator].family == "dop853" else (
         plan.dt * plan.omega_max)
     ref, _ = make_reference(grid)
-    traj = run_point(grid, plan.integrator, knob)
-    return dict(accuracy=accuracy, method=plan.integrator, chosen=knob,
+    return _checked(grid, ref, accuracy, plan.integrator, knob) | dict(reasons=plan.reasons)
+
+
+def _checked(grid: Grid, ref: Reference, accuracy: float, method: str, knob: float) -> dict:
+    traj = run_point(grid, method, knob)
+    return dict(accuracy=accuracy, method=method, chosen=knob,
                 run_dt_omega=traj.plan.dt * traj.plan.omega_max, rtol=traj.plan.rtol,
-                wall_s=traj.wall_s, reasons=list(plan.reasons), scene=study.name,
-                N=grid.scene.N, **errors(traj, ref, grid.K))
+                wall_s=traj.wall_s, N=grid.scene.N, **errors(traj, ref, grid.K))
+
+
+def check_defaults(tab: dict, accuracies, study: StudyScene = SCENES[0],
+                   N: int | None = None) -> list[dict]:
+    """The accuracy each default of ``tab`` reaches on a fresh run of ``study``."""
+    from numerics.frontier import choose
+
+    grid = common_grid(study, N, CHECK_SPAN)
+    ref, _ = make_reference(grid)
+    out = []
+    for acc in accuracies:
+        try:
+            c = choose(acc, table=tab)
+        except ValueError as exc:
+            out.append(dict(accuracy=acc, method=None, reason=str(exc)))
+            continue
+        out.append(_checked(grid, ref, acc, c.method, c.value) | dict(scene=study.name))
+    return out
