@@ -129,6 +129,15 @@ def _csv_tables(bundle, folder: pathlib.Path, claims, exps) -> list[str]:
     return [verdicts, exponents]
 
 
+def _work_precision_parts(doc: dict) -> list[dict]:
+    """The precision document cut into one document per diagram (drawn in parallel)."""
+    scenes = dict.fromkeys(r["scene"] for r in doc.get("studies", []))
+    parts = [{"studies": [r for r in doc["studies"] if r["scene"] == s]} for s in scenes]
+    parts += [{"studies": [], key: doc[key]} for key in ("evaluators", "linear_vs_nonlinear")
+              if doc.get(key)]
+    return parts
+
+
 def _work_precision_diagrams(doc: dict, folder: pathlib.Path) -> list[str]:
     """report/work_precision.py's diagrams (PDF and PNG) under figures/; [] where absent."""
     try:
@@ -224,18 +233,20 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
         "spectrum": (F.spectrum_convergence, (bundle.spectrum,)),
         "hankel": (F.hankel_accuracy, (bundle.hankel,)),
     }  # each function writes figures/<F.STEMS[fn]>.pdf
-    out, wp = {}, None
-    # drawing costs seconds per figure: one process per core
+    out, parts = {}, []
+    # drawing costs seconds per figure: one process per core, the work-precision diagrams
+    # (several seconds each) first and one per job
     with ProcessPoolExecutor(max_workers=min(len(jobs), os.cpu_count() or 1)) as pool:
+        if bundle.precision is not None:
+            parts = [pool.submit(F.draw_many, f"work_precision_{i}", _work_precision_diagrams,
+                                 (part,), folder, cache)
+                     for i, part in enumerate(_work_precision_parts(bundle.precision))]
         futures = {pool.submit(F.draw, F.STEMS[fn.__name__], fn, args, folder, cache): name
                    for name, (fn, args) in jobs.items()}
-        if bundle.precision is not None:
-            wp = pool.submit(F.draw_many, "work_precision", _work_precision_diagrams,
-                             (bundle.precision,), folder, cache)
         for i, future in enumerate(as_completed(futures)):
             out[futures[future]] = future.result()
             tick("figures", i + 1, len(jobs))
-        written = wp.result() if wp else None
+        written = [f for part in parts for f in part.result()] if parts else None
     return out, written
 
 

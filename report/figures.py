@@ -36,7 +36,7 @@ STEMS = {"snapshots": "fig1_snapshots", "leading_peaks": "fig2_leading_peaks",
          "exponents_vs_p": "fig3_exponents", "regime_map": "regime_map",
          "spectrum_convergence": "spectrum_convergence", "hankel_accuracy": "hankel_accuracy"}
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7,
-                     "figure.dpi": DPI, "pdf.fonttype": 42,
+                     "figure.dpi": DPI,
                      "axes.formatter.use_mathtext": False, "savefig.bbox": None})
 
 
@@ -61,6 +61,9 @@ class Figure:
 
 def _save(fig, folder: pathlib.Path, name: str) -> tuple[str, str]:
     (folder / "figures").mkdir(parents=True, exist_ok=True)
+    if fig.get_layout_engine() is not None:  # lay out once, not once per format
+        fig.draw_without_rendering()
+        fig.set_layout_engine("none")
     out = []
     for ext in ("pdf", "png"):
         path = folder / "figures" / f"{name}.{ext}"
@@ -196,12 +199,13 @@ def regime_map(sweep: list, folder: pathlib.Path) -> Figure:
     vis = sorted({r["scene"]["v_i"] for r in sweep})
     rows = []
     for ax, name in zip(axes.flat, OBSERVABLES, strict=True):
-        for r in sweep:
-            o = r["observables"][name]
-            p, v = r["scene"]["p"], r["scene"]["v_i"]
-            ax.scatter([p], [vis.index(v)], marker="s", s=60,
-                       color=VERDICT_COLORS.get(o["verdict"], "#000000"))
-            rows.append([p, v, name, o.get("z"), o["verdict"]])
+        ps = [r["scene"]["p"] for r in sweep]
+        vs = [r["scene"]["v_i"] for r in sweep]
+        verdicts = [r["observables"][name]["verdict"] for r in sweep]
+        ax.scatter(ps, [vis.index(v) for v in vs], marker="s", s=60,
+                   c=[VERDICT_COLORS.get(v, "#000000") for v in verdicts])
+        rows += [[p, v, name, r["observables"][name].get("z"), verdict]
+                 for p, v, r, verdict in zip(ps, vs, sweep, verdicts, strict=True)]
         ax.set_yticks(range(len(vis)), [f"{v:g}" for v in vis])
         ax.set_ylim(-0.7, len(vis) - 0.3)
         ax.set_title(LABELS[name])
@@ -253,8 +257,9 @@ def hankel_accuracy(hankel: dict, folder: pathlib.Path) -> Figure:
     image = None
     for ax, name in zip(axes.flat, names, strict=False):
         d = np.asarray(hankel["digits"][name], dtype=float)
-        image = ax.imshow(d, aspect="auto", origin="lower", cmap="viridis", vmin=0, vmax=vmax,
-                          extent=(lx[0] - 0.5, lx[-1] + 0.5, -0.5, len(ps) - 0.5))
+        image = ax.imshow(d, aspect="auto", origin="lower", cmap="viridis", vmin=0, vmax=vmax)
+        ticks = [j for j, v in enumerate(lx) if abs(v - round(v)) < 1e-9 and round(v) % 5 == 0]
+        ax.set_xticks(ticks, [f"{lx[j]:.0f}" for j in ticks])
         ax.set_title(textwrap.fill(name, 22), fontsize=6.5)
         ax.set_yticks(range(len(ps)), [f"{p:.10g}" for p in ps], fontsize=6)
         ax.tick_params(axis="x", labelsize=6)
