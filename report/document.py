@@ -27,6 +27,7 @@ VERDICT_COLORS = {"holds": "vholds", "holds-with-correction": "vcorr", "fails": 
                   "regime-limited": "vregime", "not-checkable": "vnot",
                   "needs-numerics": "vneeds"}
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
+LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
 FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
               "text:fit-wavelength")
 
@@ -57,6 +58,19 @@ def _sentence(c: dict) -> str:
     return text
 
 
+def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
+    """Short transcriptions side by side on one displayed line, long ones alone."""
+    lines, line, used = [], [], 0
+    for key, tex in items:
+        size = len(tex) + len(key)
+        if line and used + size > width:
+            lines.append(line)
+            line, used = [], 0
+        line.append((key, tex))
+        used += size
+    return lines + ([line] if line else [])
+
+
 def claim_rows(bundle) -> list[dict]:
     """The claims with their quotes as LaTeX and their derivations, in the paper's order."""
     rows = []
@@ -67,7 +81,7 @@ def claim_rows(bundle) -> list[dict]:
             "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
             "color": VERDICT_COLORS[c["verdict"]], "math": math,
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": [(a["key"], Tex(a["latex"])) for a in d["asserted"]],
+            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in d["asserted"]]),
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
                       for s in d["steps"]],
             "evidence": c["evidence"], "correction": c["correction"],
@@ -153,6 +167,8 @@ def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple
     if bundle.precision is None:
         return [], ("The work-precision studies (verification/precision.py) are not in this "
                     "checkout, so this report has no work-precision diagrams.")
+    if "skipped" in bundle.precision:
+        return [], bundle.precision["skipped"] + "."
     if not written:
         return [], "report/work_precision.py is missing: the diagrams could not be drawn."
     data = _work_precision_csv(bundle.precision, folder)
@@ -237,7 +253,7 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
     # drawing costs seconds per figure: one process per core, the work-precision diagrams
     # (several seconds each) first and one per job
     with ProcessPoolExecutor(max_workers=min(len(jobs), os.cpu_count() or 1)) as pool:
-        if bundle.precision is not None:
+        if bundle.precision is not None and "skipped" not in bundle.precision:
             parts = [pool.submit(F.draw_many, f"work_precision_{i}", _work_precision_diagrams,
                                  (part,), folder, cache)
                      for i, part in enumerate(_work_precision_parts(bundle.precision))]

@@ -208,8 +208,12 @@ def _derivation_table() -> dict[str, list[dict]]:
                              claims["text:alpha-relation"].asserted["alpha"])
 
     def exponent(name: str) -> list[dict]:
-        return (_steps(solved) + _one("power counting", ["paper"], pap[name], "as the paper")
-                + _one("dispersion relation", ["eq3"], lat[name], "lattice dispersion"))
+        return (_steps(solved)
+                + _one("substitute", ["eq13", "eq14"], pap[name],
+                       f"the {name.replace('_', ' ')} exponent as the paper derives it")
+                + _one("dispersion relation", ["eq3"], lat[name],
+                       "the same exponent from the lattice dispersion of eq. 3 "
+                       "(theory/lattice_dispersion.py)"))
 
     out = {
         "eq1": _one("differentiate", ["V"], M.equation_of_motion(), "m z_n'' = -dV/dz_n"),
@@ -320,7 +324,7 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
 
     The full study is used when ``granaudit precision`` has cached it; otherwise the quick
     study is run (after the sweep: its wall times need a quiet machine) and cached under the
-    same key as ``granaudit precision --quick``.
+    same key as ``granaudit precision --quick``.  A quick report runs none.
     """
     try:
         precision = importlib.import_module("verification.precision")
@@ -330,6 +334,8 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
         hit = cache.get("precision", quick=q, repeat=PRECISION_REPEAT)
         if hit is not None:
             return hit
+    if quick:  # the tests' report: seconds, so only a study computed before
+        return {"skipped": "quick report: the work-precision study is not run (none cached)"}
     doc = _plain(precision.precision_document(True, PRECISION_REPEAT))
     cache.put("precision", doc, quick=True, repeat=PRECISION_REPEAT)
     return doc
