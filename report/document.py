@@ -8,6 +8,7 @@ and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pd
 from __future__ import annotations
 
 import importlib
+import multiprocessing
 import os
 import pathlib
 import re
@@ -129,7 +130,8 @@ def exponent_rows(bundle) -> list[dict]:
     return rows
 
 
-def _csv_tables(bundle, folder: pathlib.Path, claims, exps) -> list[str]:
+def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
+    """The CSV behind every table of the report, under data/."""
     verdicts = F.write_csv(folder, "verdicts", ["claim", "paper_ref", "verdict", "correction",
                                                 "evidence"],
                            [[c["id"], c["paper_ref"], c["verdict"], c["correction"] or "",
@@ -140,7 +142,18 @@ def _csv_tables(bundle, folder: pathlib.Path, claims, exps) -> list[str]:
                             [[r["observable"], r["name"], r["theory"], r["paper_value"],
                               r["paper_err"], r["ours"], r["stat"], r["sys"], r["z"],
                               r["verdict"]] for r in exps])
-    return [verdicts, exponents]
+    counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims"],
+                         list(bundle.audit["summary"].items()))
+    orders = F.write_csv(folder, "spectrum_orders",
+                         ["p", "order_omega", "max_err_omega", "order_shape", "max_err_shape"],
+                         [[s["p"], s["omega"]["order"], max(s["omega"]["errors"]),
+                           s["shape"]["order"], max(s["shape"]["errors"])]
+                          for s in bundle.spectrum.values()])
+    digits = F.write_csv(folder, "hankel_min_digits", ["evaluator", "min_digits", "nominal"],
+                         _min_digits(bundle.hankel))
+    times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
+                        [[k, v[0], v[1]] for k, v in bundle.timings.items()])
+    return [verdicts, exponents, counts, orders, digits, times]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -252,7 +265,9 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
     out, parts = {}, []
     # drawing costs seconds per figure: one process per core, the work-precision diagrams
     # (several seconds each) first and one per job
-    with ProcessPoolExecutor(max_workers=min(len(jobs), os.cpu_count() or 1)) as pool:
+    context = multiprocessing.get_context("forkserver")  # no fork beside live threads
+    with ProcessPoolExecutor(max_workers=min(len(jobs), os.cpu_count() or 1),
+                             mp_context=context) as pool:
         if bundle.precision is not None and "skipped" not in bundle.precision:
             parts = [pool.submit(F.draw_many, f"work_precision_{i}", _work_precision_diagrams,
                                  (part,), folder, cache)
@@ -304,7 +319,7 @@ def write_report(bundle, out: pathlib.Path, title: str | None = None, build: boo
     figs, written = _figures(bundle, out, figure_cache, tick)
     wp, wp_note = _work_precision(bundle, out, written)
     times["figures"] = time.perf_counter() - start
-    tables = _csv_tables(bundle, out, None, exponent_rows(bundle))
+    tables = _csv_tables(bundle, out, exponent_rows(bundle))
     tex = render(TEMPLATE, **context(bundle, title or DEFAULT_TITLE, figs, wp, wp_note, times))
     write_atomic(out / "audit.tex", _tidy(tex))
     result = None

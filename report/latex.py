@@ -29,6 +29,10 @@ UNICODE = {
     "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
     "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
 }
+# Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
+# textcomp (each compiled with pdflatex); the rest of Unicode is written as [U+XXXX]
+NOT_SET_UP = {0xAD, 0x126, 0x127, 0x138, 0x13F, 0x140, 0x149, 0x166, 0x167, 0x17F}
+LATIN = frozenset(chr(c) for c in range(0xA1, 0x180) if c not in NOT_SET_UP)
 LONG_WORD = 24  # characters without a space after which break points are offered
 
 
@@ -47,6 +51,8 @@ def _char(c: str) -> str:
         return " "
     if ord(c) < 32 or ord(c) == 127:
         return ""
+    if c in LATIN:
+        return c
     if ord(c) > 126:
         return rf"\texttt{{[U+{ord(c):04X}]}}"
     return c

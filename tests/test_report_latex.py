@@ -14,9 +14,23 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from report.latex import SPECIALS, UNICODE, Tex, environment, escape, paper_math, paper_text
+from report.latex import (
+    LATIN,
+    SPECIALS,
+    UNICODE,
+    Tex,
+    environment,
+    escape,
+    paper_math,
+    paper_text,
+)
 
 ASCII = st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=60)
+# Latin-1 letters come back from pdftotext as themselves (accents of Latin Extended-A
+# are composed by TeX, e.g. t + caron, and extract as two glyphs)
+LETTERS = sorted(c for c in LATIN if ord(c) <= 0xFF and unicodedata.category(c).startswith("L"))
+TEXT = st.text(alphabet=st.one_of(st.characters(min_codepoint=32, max_codepoint=126),
+                                  st.sampled_from(LETTERS)), max_size=60)
 ANY = st.text(max_size=60)
 SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}"},
                    key=len, reverse=True)
@@ -37,9 +51,9 @@ def test_no_special_survives(s):
 
 
 @given(ANY)
-def test_output_is_printable_ascii(s):
+def test_output_is_printable_ascii_or_latin(s):
     out = escape(s)
-    assert all(32 <= ord(c) <= 126 for c in out), out
+    assert all(32 <= ord(c) <= 126 or c in LATIN for c in out), out
 
 
 @given(ANY)
@@ -80,7 +94,7 @@ def _tex_or_fail():
 
 
 @settings(max_examples=5)
-@given(st.lists(ASCII.filter(str.strip), min_size=8, max_size=8))
+@given(st.lists(TEXT.filter(str.strip), min_size=8, max_size=8))
 def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     _tex_or_fail()
     folder = tmp_path_factory.mktemp("roundtrip")
@@ -95,6 +109,8 @@ def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     assert run.returncode == 0, run.stdout[-2000:]
     text = subprocess.run(["pdftotext", "t.pdf", "-"], cwd=folder, capture_output=True,
                           text=True, timeout=60).stdout
-    flat = re.sub(r"\s+", "", unicodedata.normalize("NFKC", text))
+    def flat(x: str) -> str:
+        return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x))
+
     for i, s in enumerate(strings):
-        assert f"Q{i}:" + re.sub(r"\s+", "", s) in flat, (s, flat)
+        assert flat(f"Q{i}:{s}") in flat(text), (s, text)

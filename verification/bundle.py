@@ -15,6 +15,7 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 import math
+import multiprocessing
 import os
 import platform
 import subprocess
@@ -420,7 +421,8 @@ def _background(fn, *args):
     thread.start()
 
     def join():
-        thread.join()
+        while thread.is_alive():  # in steps, so that Ctrl-C reaches this thread
+            thread.join(0.2)
         if "error" in box:
             raise box["error"]
         return box["value"]
@@ -447,7 +449,9 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
 
 def _collect(stages: _Stages, grid: dict, settings: dict, quick: bool, workers) -> Bundle:
     scratch = stages.scratch
-    pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+    # forkserver: workers never fork from this process while its threads hold locks
+    pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
+                               mp_context=multiprocessing.get_context("forkserver"))
     try:
         ladder = (50, 100, 200, 400) if quick else (50, 100, 200, 400, 800, 1600, 3200)
         hp = HANKEL_P[::2] if quick else HANKEL_P
