@@ -112,3 +112,15 @@ def test_bad_out_is_exit_2(tmp_path):
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_full_grid_covers_every_scene_the_verdicts_need():
+    """The report's sweep holds every scene verification/verdicts.py asks for (reuse, speed)."""
+    from theory.audit import run_audit
+    from verification.bundle import FULL
+    from verification.verdicts import _grid, _requests
+
+    need = _grid(_requests(run_audit().to_json()["claims"]))
+    have = {(float(p), float(v), FULL["N"]) for v, ps in FULL["grid"].items() for p in ps}
+    assert need <= have, sorted(need - have)
