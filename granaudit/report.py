@@ -87,7 +87,8 @@ def run(args) -> int:
                      "not built: no TeX found; build it with: " + how_to_build(out)),
         "pages": b.pages if b else 0, "undefined_references": b.undefined if b else [],
         "tex_inputs": b.inputs if b else [],
-        "figures": [f.pdf for f in rep.figures] + [f.png for f in rep.figures],
+        "figures": ([f.pdf for f in rep.figures] + [f.png for f in rep.figures]
+                    + rep.work_precision),
         "data": [f.csv for f in rep.figures] + rep.tables,
         "summary": bundle.audit["summary"], "quick": args.quick,
         "timings": {**{k: v[0] for k, v in bundle.timings.items()}, **rep.timings},

@@ -43,6 +43,7 @@ class Report:
     tables: list
     build: BuildResult | None
     timings: dict = field(default_factory=dict)
+    work_precision: list = field(default_factory=list)  # its diagrams, PDF and PNG
 
 
 def _where(ref: str) -> str:
@@ -309,6 +310,8 @@ def write_report(bundle, out: pathlib.Path, title: str | None = None, build: boo
     """Write DIR/audit.tex with its figures and data; build audit.pdf where TeX exists.
 
     ``figure_cache``: a folder of figures drawn before, reused when their data are the same.
+    Figures are drawn in worker processes started by a forkserver: a script that calls this
+    needs the usual ``if __name__ == "__main__":`` guard.
     """
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -330,7 +333,8 @@ def write_report(bundle, out: pathlib.Path, title: str | None = None, build: boo
         result = build_pdf(out, "audit.tex", deps)
         times["pdf"] = time.perf_counter() - t0
         tick("pdf", 1, 1)
-    return Report(out, "audit.tex", list(figs.values()), tables, result, times)
+    return Report(out, "audit.tex", list(figs.values()), tables, result, times,
+                  list(written or []))
 
 
 def _tidy(tex: str) -> str:

@@ -432,7 +432,8 @@ def _background(fn, *args):
 def collect(quick: bool = False, cache: Cache | None = None, progress: Progress | None = None,
             workers: int | None = None) -> Bundle:
     """Gather every result of the report; the simulations run in a process pool while the
-    symbolic audit runs here.  ``quick``: a small grid at N = 500, needs-numerics undecided."""
+    symbolic audit runs here.  ``quick``: a small grid at N = 500, needs-numerics undecided.
+    The workers start from a forkserver: a calling script needs an ``if __name__`` guard."""
     grid = QUICK if quick else FULL
     settings = {"quick": quick, "p": sorted({p for ps in grid["grid"].values() for p in ps}),
                 "v_i": sorted(grid["grid"]), "N": grid["N"], "figure_p": FIG_P,
