@@ -24,7 +24,18 @@ def _fmt(x: float, digits: int = 4) -> str:
 def exponent_rows(doc: dict):
     for name, o in doc["observables"].items():
         yield [name, _fmt(o["exponent"]), _fmt(o["stat_err"]), _fmt(o["sys_err"]),
-               _fmt(o["theory"]), _fmt(o["z"], 2), o["verdict"]]
+               _fmt(o["paper_style_err"]), _fmt(o["theory"]), _fmt(o["z"], 2), o["verdict"]]
+
+
+def no_signal(doc: dict) -> int:
+    """Exit code 1, with each reason on stderr, when a fit found no signal."""
+    import sys
+
+    failed = {k: o.get("reason", "no signal") for k, o in doc["observables"].items()
+              if o["verdict"] == "no-signal"}
+    for name, reason in failed.items():
+        print(f"granaudit exponents: failed: {name}: {reason}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def verdict_style(row) -> str | None:
@@ -40,10 +51,10 @@ def run(args) -> int:
     doc = measure_exponents(args.p, args.vi, args.N, integrator, accuracy=args.accuracy)
     if args.json:
         emit_json(doc)
-        return 0
+        return no_signal(doc)
     s = doc["scene"]
     emit_table(f"depth exponents, p = {s['p']:g}, v_i = {s['v_i']:g}, N = {s['N']}, "
                f"fit h in [{doc['fit_range'][0]:g}, {doc['fit_range'][1]:g}]",
-               ["observable", "exponent", "stat", "sys", "theory", "z", "verdict"],
-               exponent_rows(doc), styles=verdict_style)
-    return 0
+               ["observable", "exponent", "stat", "sys", "paper-style", "theory", "z",
+                "verdict"], exponent_rows(doc), styles=verdict_style)
+    return no_signal(doc)

@@ -84,6 +84,14 @@ def test_unstable_time_step_is_a_failed_check_not_a_number(capsys):
     assert captured.out == "" and "energy drift" in captured.err
 
 
+def test_a_fit_without_signal_is_a_failed_check_with_its_reason(capsys):
+    assert main(["exponents", "--N", "4", "--json"]) == 1  # 2 grains in the fit range
+    captured = capsys.readouterr()
+    doc = json.loads(captured.out)
+    assert doc["observables"]["A_max"]["exponent"] is None  # never a number
+    assert "usable points" in captured.err
+
+
 def test_too_big_a_scene_is_refused_with_its_estimate(capsys):
     assert main(["simulate", "--N", "1000000000"]) == 2
     assert "GiB" in capsys.readouterr().err
