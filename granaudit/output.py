@@ -3,27 +3,15 @@
 from __future__ import annotations
 
 import json
-import math
 import sys
 from collections.abc import Iterable, Sequence
 
-
-def _plain(obj):
-    """JSON-safe copy: numpy scalars and arrays to Python, non-finite floats to null."""
-    if hasattr(obj, "tolist"):
-        obj = obj.tolist()
-    if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
+from verification.cache import json_safe
 
 
 def emit_json(document) -> None:
     """Print one JSON document on stdout (design.md: ``--json``)."""
-    json.dump(_plain(document), sys.stdout, indent=2, allow_nan=False)
+    json.dump(json_safe(document), sys.stdout, indent=2, allow_nan=False)
     sys.stdout.write("\n")
 
 

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import importlib
 import importlib.metadata
-import math
 import multiprocessing
 import os
 import platform
@@ -29,7 +28,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from verification.cache import ROOT, Cache, code_version
+from verification.cache import ROOT, Cache, code_version, json_safe
 from verification.sweep import DEFAULT_P, regime_summary, sweep
 
 Progress = Callable[[str, int, int], None]
@@ -73,21 +72,6 @@ class Bundle:
         return asdict(self)
 
 
-def _plain(obj):
-    """JSON-safe copy (numpy to Python, non-finite floats to None, keys to str)."""
-    if isinstance(obj, np.ndarray):
-        obj = obj.tolist()
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
-
-
 class _Stages:
     """Runs named stages through the cache, recording wall time and whether it was cached."""
 
@@ -106,7 +90,7 @@ class _Stages:
         self.tick(stage, 0, 1)
         hit = self.cache.get(f"report-{stage}", **key) if self.cache else None
         if hit is None:
-            value = _plain(fn())
+            value = json_safe(fn())
             if self.cache:
                 self.cache.put(f"report-{stage}", value, **key)
         else:
@@ -337,7 +321,7 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
             return hit
     if quick:  # the tests' report: seconds, so only a study computed before
         return {"skipped": "quick report: the work-precision study is not run (none cached)"}
-    doc = _plain(precision.precision_document(True, PRECISION_REPEAT))
+    doc = json_safe(precision.precision_document(True, PRECISION_REPEAT))
     cache.put("precision", doc, quick=True, repeat=PRECISION_REPEAT)
     return doc
 
@@ -481,6 +465,6 @@ def _collect(stages: _Stages, grid: dict, settings: dict, quick: bool, workers) 
         pool.shutdown(wait=False, cancel_futures=True)
     return Bundle(settings=settings, audit=doc["audit"], numeric_results=doc["numeric_results"],
                   derivations=derived, exponents=formulas, sweep=results,
-                  regimes=_plain(regime_summary(results)), figure12=done["figure12"],
+                  regimes=json_safe(regime_summary(results)), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings), timings=stages.timings)

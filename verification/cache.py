@@ -9,10 +9,13 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import pathlib
 import tempfile
 from functools import lru_cache
+
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CODE_PACKAGES = ("theory", "numerics", "verification")
@@ -35,6 +38,21 @@ def default_folder() -> pathlib.Path:
         return pathlib.Path(env)
     base = os.environ.get("XDG_CACHE_HOME") or pathlib.Path.home() / ".cache"
     return pathlib.Path(base) / "granaudit"
+
+
+def json_safe(obj):
+    """JSON-safe copy of a result: numpy to Python, non-finite floats to None, keys to str."""
+    if isinstance(obj, np.ndarray):
+        obj = obj.tolist()
+    if isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, dict):
+        return {str(k): json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
 
 
 def _digest(payload) -> str:
