@@ -7,7 +7,8 @@ import math
 import pathlib
 import sys
 
-from granaudit.output import _plain, emit_json, emit_table
+from granaudit.output import emit_json, emit_table
+from verification.cache import json_safe
 
 
 def add_arguments(parser) -> None:
@@ -37,7 +38,7 @@ def compute(args) -> dict:
         hit = cache.get("precision", **key)
         if hit is not None:
             return hit
-    doc = _plain(precision_document(args.quick, args.repeat,
+    doc = json_safe(precision_document(args.quick, args.repeat,
                                     lambda s: print(f"  {s}", file=sys.stderr, flush=True)))
     cache.put("precision", doc, **key)
     return doc
