@@ -128,6 +128,15 @@ def sample(u, v, vscale, row, rec, out_u, out_v, out_a, kind, p, load, invd, coe
 
 
 @njit(cache=True)
+def record_row(u, v, vscale, w, row, rec, out_u, out_v, out_a, out_e, e_every, kind, p, m,
+               load, delta0, invd, coef, pcoef, radius):
+    """One recorded row: the recorded grains, and the energy on every e_every-th row."""
+    sample(u, v, vscale, row, rec, out_u, out_v, out_a, kind, p, load, invd, coef, radius)
+    if row % e_every == 0:
+        out_e[row // e_every] = energy(u, v, vscale, w, m, p, load, delta0, invd, pcoef, radius)
+
+
+@njit(cache=True)
 def advance_splitting(u, v, w, dt, drift, kick, track, every, rows, row0, rec,
                       out_u, out_v, out_a, out_e, e_every, kind, p, m, load, delta0, invd, coef,
                       pcoef, radius):
@@ -164,9 +173,8 @@ def advance_splitting(u, v, w, dt, drift, kick, track, every, rows, row0, rec,
                     u[i] += cd * v[i]
             if track:
                 w = window(u, v, w, stages)
-        sample(u, v, 1.0, row, rec, out_u, out_v, out_a, kind, p, load, invd, coef, radius)
-        if row % e_every == 0:
-            out_e[row // e_every] = energy(u, v, 1.0, w, m, p, load, delta0, invd, pcoef, radius)
+        record_row(u, v, 1.0, w, row, rec, out_u, out_v, out_a, out_e, e_every, kind, p, m,
+                   load, delta0, invd, coef, pcoef, radius)
     return w, work
 
 
@@ -205,8 +213,6 @@ def advance_gear(u, r1, r2, r3, w, dt, corr, track, every, rows, row0, rec,
                 while i >= 0 and u[i] == 0.0 and r1[i] == 0.0 and r2[i] == 0.0 and r3[i] == 0.0:
                     i -= 1
                 w = min(i + 2, n)
-        sample(u, r1, 1.0 / dt, row, rec, out_u, out_v, out_a, kind, p, load, invd, coef, radius)
-        if row % e_every == 0:
-            out_e[row // e_every] = energy(u, r1, 1.0 / dt, w, m, p, load, delta0, invd, pcoef,
-                                           radius)
+        record_row(u, r1, 1.0 / dt, w, row, rec, out_u, out_v, out_a, out_e, e_every, kind, p,
+                   m, load, delta0, invd, coef, pcoef, radius)
     return w, work

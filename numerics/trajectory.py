@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.integrate import DOP853
@@ -177,17 +178,13 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
     return solver.nfev * n
 
 
+@lru_cache(maxsize=1)
 def _warm_up() -> None:
-    """Load or compile every kernel on a 2-grain chain, so wall_s times the run alone."""
-    if not _WARM:
-        for name in ("verlet", "gear"):
-            tiny = Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=())
-            _compiled(INTEGRATORS[name], make_plan(tiny), ContactLaw.of(tiny), 0.0,
-                      _buffers(make_plan(tiny)), None)
-        _WARM.append(True)
-
-
-_WARM: list[bool] = []
+    """Load or compile every kernel on a 2-grain chain (once), so wall_s times the run alone."""
+    for name in ("verlet", "gear"):
+        tiny = Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=())
+        _compiled(INTEGRATORS[name], make_plan(tiny), ContactLaw.of(tiny), 0.0,
+                  _buffers(make_plan(tiny)), None)
 
 
 def _buffers(plan: Plan) -> dict:
