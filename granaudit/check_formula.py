@@ -6,12 +6,11 @@ import math
 
 from granaudit.output import emit_json, emit_table
 from granaudit.sweep import progress_bar
+from theory.verdict import Z_BUDGET
 from verification.cache import Cache
 from verification.formula import parse_formula
 from verification.observables import READINGS
 from verification.sweep import sweep
-
-BUDGET_Z = 3.0  # |z| beyond 3 at any p fails: ~5% family-wise for ~20 Gaussian points
 
 
 def add_arguments(parser) -> None:
@@ -49,9 +48,9 @@ def run(args) -> int:
         z = (o["exponent"] - want) / total if total > 0 else math.nan
         rows.append(dict(p=p, measured=o["exponent"], total_err=total, candidate=want, z=z))
     worst = max(rows, key=lambda row: abs(row["z"]) if math.isfinite(row["z"]) else math.inf)
-    fails = not math.isfinite(worst["z"]) or abs(worst["z"]) > BUDGET_Z
+    fails = not math.isfinite(worst["z"]) or abs(worst["z"]) > Z_BUDGET
     doc = {"formula": str(expr), "observable": args.observable, "v_i": args.vi,
-           "budget_z": BUDGET_Z, "points": rows, "worst": worst,
+           "budget_z": Z_BUDGET, "points": rows, "worst": worst,
            "verdict": "disagrees" if fails else "agrees"}
     if args.json:
         emit_json(doc)
@@ -61,5 +60,5 @@ def run(args) -> int:
                    f"{r['total_err']:.4f}", f"{r['candidate']:.4f}", f"{r['z']:.2f}"]
                    for r in rows])
         print(f"{doc['verdict']}: worst p = {worst['p']:.3g}, z = {worst['z']:.2f} "
-              f"(budget |z| <= {BUDGET_Z:g})")
+              f"(budget |z| <= {Z_BUDGET:g})")
     return 1 if fails else 0

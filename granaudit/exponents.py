@@ -39,7 +39,9 @@ def no_signal(doc: dict) -> int:
 
 
 def verdict_style(row) -> str | None:
-    return {"agrees": "green", "tension": "yellow", "disagrees": "red"}.get(row[-1])
+    from theory.verdict import FIT_STYLES
+
+    return FIT_STYLES.get(row[-1])
 
 
 def run(args) -> int:

@@ -20,13 +20,12 @@ from dataclasses import dataclass, field
 from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
 from report.latex import Tex, escape, is_math, paper_math, paper_text, render
+from theory.verdict import LATEX_COLOURS
 from verification.cache import write_atomic
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
-VERDICT_COLORS = {"holds": "vholds", "holds-with-correction": "vcorr", "fails": "vfails",
-                  "regime-limited": "vregime", "not-checkable": "vnot",
-                  "needs-numerics": "vneeds"}
+VERDICT_COLORS = {verdict: name for verdict, (name, _) in LATEX_COLOURS.items()}
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
 LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
 FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
@@ -300,7 +299,7 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "fig_doc": _sweep_doc(bundle, bundle.settings["figure_p"],
                               bundle.settings["figure_v_i"]),
         "limits": limitations(bundle, wp_note, tex_available()),
-        "Tex": Tex, "escape": escape,
+        "colours": list(LATEX_COLOURS.values()), "Tex": Tex, "escape": escape,
     }
 
 

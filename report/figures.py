@@ -24,13 +24,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from theory.verdict import FIT_HEX  # noqa: E402
 from verification.cache import write_atomic  # noqa: E402
 
 OBSERVABLES = ("A_max", "v_max", "T_max", "N_lead")
 LABELS = {"A_max": "A_max (displacement)", "v_max": "v_max (grain velocity)",
           "T_max": "T_max (period)", "N_lead": "N (wavelength)"}  # plain text: no mathtext
-VERDICT_COLORS = {"agrees": "#2ca02c", "tension": "#ffbf00", "disagrees": "#d62728",
-                  "no-signal": "#bbbbbb"}
+VERDICT_COLORS = FIT_HEX
 DPI = 150
 STEMS = {"snapshots": "fig1_snapshots", "leading_peaks": "fig2_leading_peaks",
          "exponents_vs_p": "fig3_exponents", "regime_map": "regime_map",

@@ -45,9 +45,9 @@ from theory.linearization import (
     nonlinearity_vanishes_for,
     second_to_first_ratio,
 )
-from theory.simulation import Z_AGREEMENT, half_unit, numeric_check, z_score
+from theory.simulation import half_unit, numeric_check, z_score
 from theory.units import grain_density, gravity, implied_modulus, impulse_strength
-from theory.verdict import Verdict, decide
+from theory.verdict import Z_AGREE, Verdict, decide
 
 p, n, h = M.p, M.n, M.h
 P_SAMPLES = [sp.Rational(k, 4) for k in range(4, 41)]  # p = 1, 5/4, ..., 10
@@ -822,11 +822,11 @@ def _agreement(c, claims):
         a = claims[cid].asserted
         zs[a["observable"]] = z_score(a["observable"], a["value"], a["err"], c.asserted["p"])[1]
     worst = max(abs(z) for z in zs.values())
-    ok = worst <= Z_AGREEMENT
+    ok = worst <= Z_AGREE
     chi2 = sum(z**2 for z in zs.values())
     return _v(c, decide(ok), "z = (fit - theory)/err: " + ", ".join(
         f"{k} {sp.N(z, 3)}" for k, z in zs.items()) + f"; chi^2 = {sp.N(chi2, 3)} for 4; "
-        f"|z| <= {Z_AGREEMENT}", rules=("statistics",))
+        f"|z| <= {Z_AGREE}", rules=("statistics",))
 
 
 @check("text:fig2-caption")

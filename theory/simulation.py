@@ -10,9 +10,7 @@ import sympy as sp
 
 from theory import model as M
 from theory.exponents import OBSERVABLE_EXPONENTS, exponent
-
-# two standard errors: a two-sided 95 % band for a normal error
-Z_AGREEMENT = 2
+from theory.verdict import Z_AGREE
 
 
 def z_score(observable: str, value: sp.Expr, err: sp.Expr, p_value: sp.Expr,
@@ -43,5 +41,5 @@ def judge_numeric(request: dict, result: dict) -> tuple[bool, str]:
     value, err = float(result["value"]), float(result.get("err", 0.0))
     sigma = (err**2 + request["paper_err"] ** 2) ** 0.5
     z = (value - request["paper_value"]) / sigma if sigma > 0 else float("inf")
-    return abs(z) <= Z_AGREEMENT, (f"harness {value:.4f}±{err:.4f} vs paper "
+    return abs(z) <= Z_AGREE, (f"harness {value:.4f}±{err:.4f} vs paper "
                                     f"{request['paper_value']}±{request['paper_err']}: z={z:+.2f}")

@@ -2,10 +2,15 @@
 
 Values (issue 3): ``holds``, ``holds-with-correction``, ``fails``, ``regime-limited``,
 ``not-checkable`` (a definition or an ansatz), ``needs-numerics`` (the harness decides).
+
+The one home of the shared vocabulary: the claim verdicts with their colours (terminal, report)
+and the fit verdicts (``agrees``, ``tension``, ``disagrees``, ``no-signal``) of a measured
+exponent against theory's, with their z thresholds and colours.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 VERDICTS = (
@@ -21,6 +26,33 @@ STYLES = {
     "not-checkable": "dim",
     "needs-numerics": "cyan",
 }
+# the report's colour per verdict: (LaTeX colour name, HTML hex)
+LATEX_COLOURS = {
+    "holds": ("vholds", "1B7F3B"),
+    "holds-with-correction": ("vcorr", "B8860B"),
+    "fails": ("vfails", "C0392B"),
+    "regime-limited": ("vregime", "8E44AD"),
+    "not-checkable": ("vnot", "707070"),
+    "needs-numerics": ("vneeds", "1F77B4"),
+}
+
+FIT_VERDICTS = ("agrees", "tension", "disagrees", "no-signal")
+# |z| below Z_AGREE: agrees (two standard errors, a two-sided 95 % band for a normal error);
+# below Z_TENSION: tension; else disagrees; a z that is not finite: no-signal
+Z_AGREE, Z_TENSION = 2, 4
+# one budget for a family of points (a sweep over p): |z| beyond 3 at any of ~20 Gaussian
+# points has a ~5 % family-wise chance
+Z_BUDGET = 3.0
+FIT_STYLES = {"agrees": "green", "tension": "yellow", "disagrees": "red", "no-signal": None}
+FIT_HEX = {"agrees": "#2ca02c", "tension": "#ffbf00", "disagrees": "#d62728",
+           "no-signal": "#bbbbbb"}
+
+
+def fit_verdict(z: float) -> str:
+    """The fit verdict of a z score (measured minus theory, over the error)."""
+    if not math.isfinite(z):
+        return "no-signal"
+    return "agrees" if abs(z) < Z_AGREE else "tension" if abs(z) < Z_TENSION else "disagrees"
 
 
 @dataclass

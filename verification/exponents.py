@@ -22,6 +22,7 @@ import numpy as np
 from numerics.plan import default_record, front_time, make_plan
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
+from theory.verdict import fit_verdict
 from verification.fits import FitError, fit_power_law
 from verification.observables import READINGS, measure
 
@@ -35,7 +36,6 @@ INTEGRATOR = "pefrl"  # 4th order symplectic, the cheapest at this accuracy here
 # dt omega_max = 0.6 for pefrl: trajectory error <= 2e-8 (p = 1.5, 6), <= 3e-4 where
 # contacts open at p = 1 (against dt omega_max = 0.15, measured); dt is a sys variation
 DT_OMEGA = {"pefrl": 0.6}
-Z_AGREE, Z_TENSION = 2.0, 4.0  # |z| below: agrees; below Z_TENSION: tension; else disagrees
 
 
 def harness_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
@@ -80,9 +80,7 @@ def _slope(obs, name, reading, N, frac) -> float:
 
 
 def verdict(z: float) -> str:
-    if not math.isfinite(z):
-        return "no-signal"
-    return "agrees" if abs(z) < Z_AGREE else "tension" if abs(z) < Z_TENSION else "disagrees"
+    return fit_verdict(z)
 
 
 def theory_exponents(p: float) -> dict[str, dict[str, float]]:

@@ -7,13 +7,13 @@ into the results ``theory.audit.run_audit`` takes:
 * a fitted exponent of the paper (text after [HJK eq. 19]) -> ``{"value", "err"}``,
   our exponent and its total error (statistical and systematic in quadrature);
 * "a very nice fit to the theoretical curves up to p = 2" (Fig. 3) -> holds when every
-  listed observable agrees with theory, |z| < FIT_Z, at every listed p;
+  listed observable agrees with theory, |z| < Z_BUDGET, at every listed p;
 * "for large values of p, the deviation from theory occurs especially in grain
   velocity" -> holds when at every listed p the grain velocity deviates more than the
-  displacement, |z_v| > |z_A|, and deviates, |z_v| >= FIT_Z, at the largest;
+  displacement, |z_v| > |z_A|, and deviates, |z_v| >= Z_BUDGET, at the largest;
 * "this is understandable because nonlinearity becomes stronger as p increases" -> a
   deviation caused by nonlinearity vanishes as v_i -> 0: holds when at the weak impulse
-  LINEAR_VI, where the chain is linear, the deviation at the largest p falls below FIT_Z
+  LINEAR_VI, where the chain is linear, the deviation at the largest p falls below Z_BUDGET
   (or to less than half of its size at the paper's impulse).
 """
 
@@ -21,9 +21,9 @@ from __future__ import annotations
 
 import math
 
+from theory.verdict import Z_BUDGET
 from verification.sweep import sweep
 
-FIT_Z = 3.0  # agreement budget per point, as check-formula's
 LINEAR_VI = 1e-3  # response linear to ~1e-5 here (tests/test_trajectory.py)
 
 
@@ -50,10 +50,10 @@ def _z(results, p, v_i, name) -> float:
 def _fig3_fit(req, results) -> dict:
     rows = [(p, name, _z(results, p, req["v_i"], name))
             for p in req["p_values"] for name in req["observables"]]
-    bad = [r for r in rows if not abs(r[2]) < FIT_Z]
+    bad = [r for r in rows if not abs(r[2]) < Z_BUDGET]
     worst = max(rows, key=lambda r: abs(r[2]) if math.isfinite(r[2]) else math.inf)
     return {"holds": not bad, "evidence": (
-        f"|z| < {FIT_Z:g} at {len(rows) - len(bad)}/{len(rows)} (p, observable) points; "
+        f"|z| < {Z_BUDGET:g} at {len(rows) - len(bad)}/{len(rows)} (p, observable) points; "
         f"worst {worst[1]} at p = {worst[0]:g}, z = {worst[2]:+.1f}")}
 
 
@@ -61,7 +61,7 @@ def _fig3_deviation(req, results) -> dict:
     v_i, ps = req["v_i"], sorted(req["p_values"])
     zv = {p: abs(_z(results, p, v_i, "v_max")) for p in ps}
     za = {p: abs(_z(results, p, v_i, "A_max")) for p in ps}
-    holds = all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= FIT_Z
+    holds = all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= Z_BUDGET
     return {"holds": holds, "evidence": (
         f"|z_v| vs |z_A| at p = {', '.join(f'{p:g}' for p in ps)}: "
         + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps))}
@@ -73,7 +73,7 @@ def _fig3_cause(req, results) -> dict:
     strong = {p: _z(results, p, req["v_i"], name) for p in ps}
     weak = {p: _z(results, p, LINEAR_VI, name) for p in ps}
     top = ps[-1]
-    holds = abs(weak[top]) < FIT_Z or abs(weak[top]) < 0.5 * abs(strong[top])
+    holds = abs(weak[top]) < Z_BUDGET or abs(weak[top]) < 0.5 * abs(strong[top])
     return {"holds": holds, "evidence": (
         f"{name} z at v_i = {req['v_i']:g} / at v_i = {LINEAR_VI:g} (linear): "
         + ", ".join(f"p={p:g}: {strong[p]:+.1f}/{weak[p]:+.1f}" for p in ps)
