@@ -1,7 +1,8 @@
 """``granaudit audit``: every claim of the paper with its computed verdict (theory/audit.py).
 
-``--numerics`` lets the harness decide the ``needs-numerics`` claims (the paper's fitted
-exponents, Fig. 3) from simulations, cached (verification/verdicts.py).
+``--numerics`` lets the harness answer the typed requests of the ``needs-numerics`` claims (the
+paper's fitted exponents, Fig. 3) from simulations, cached (verification/verdicts.py); the
+symbolic audit runs once.
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ def run(args) -> int:
 
         bar, tick = progress_bar("simulating the needs-numerics claims")
         with bar:
-            results = numeric_results(audit.to_json()["claims"], cache=Cache(args.cache_dir),
+            results = numeric_results(audit.requests(), cache=Cache(args.cache_dir),
                                       progress=tick)
-        audit = run_audit(results)
+        audit = audit.with_numerics(results)
     if args.json:
         emit_json(audit.to_json())
         return 0

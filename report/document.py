@@ -76,15 +76,15 @@ def claim_rows(bundle) -> list[dict]:
     """The claims with their quotes as LaTeX and their derivations, in the paper's order."""
     rows = []
     for i, c in enumerate(bundle.audit["claims"], start=1):
-        d = bundle.derivations.get(c["id"], {"asserted": [], "steps": []})
+        steps = (c["derivation"] or {}).get("steps", [])
         math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
         rows.append({
             "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
             "color": VERDICT_COLORS[c["verdict"]], "math": math,
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in d["asserted"]]),
+            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
-                      for s in d["steps"]],
+                      for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
             "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
             "sentence": _sentence(c),
@@ -100,12 +100,17 @@ def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:
 
 
 def paper_fits(bundle) -> dict:
-    """Observable -> the paper's fitted exponent (claims' numeric_check)."""
+    """Observable -> the paper's fitted exponent (the fit claims' requests)."""
     out = {}
     for c in bundle.audit["claims"]:
-        nc = c.get("numeric_check") or {}
-        if c["id"] in FIT_CLAIMS and "paper_value" in nc:
-            out[nc["observable"]] = nc | {"claim": c["id"], "verdict": c["verdict"]}
+        req = c.get("request") or {}
+        fit = req.get("paper_fit")
+        if c["id"] in FIT_CLAIMS and req.get("kind") == "fit" and fit:
+            out[req["observables"][0]] = {
+                "observable": req["observables"][0], "p": req["scenes"]["p_values"][0],
+                "v_i": req["scenes"]["v_i"], "N": req["scenes"]["N"],
+                "paper_value": fit["value"], "paper_err": fit["err"], "theory": fit["theory"],
+                "exponent": fit["exponent"], "claim": c["id"], "verdict": c["verdict"]}
     return out
 
 

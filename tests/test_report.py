@@ -119,8 +119,8 @@ def test_full_grid_covers_every_scene_the_verdicts_need():
     """The report's sweep holds every scene verification/verdicts.py asks for (reuse, speed)."""
     from theory.audit import run_audit
     from verification.bundle import FULL
-    from verification.verdicts import _grid, _requests
+    from verification.verdicts import _grid
 
-    need = _grid(_requests(run_audit().to_json()["claims"]))
+    need = _grid(run_audit().requests())
     have = {(float(p), float(v), FULL["N"]) for v, ps in FULL["grid"].items() for p in ps}
     assert need <= have, sorted(need - have)

@@ -6,6 +6,7 @@ import pytest
 
 from theory.audit import run_audit
 from theory.claims import CLAIMS
+from theory.request import KINDS
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +36,8 @@ def test_json_fields(audit):
 def test_needs_numerics_carry_a_request(audit):
     for v in audit.verdicts:
         if v.verdict == "needs-numerics":
-            assert v.numeric_check
+            assert v.request
+            assert v.request.kind in KINDS and v.request.kind != "exponent-over-p"
 
 
 def test_numeric_results_decide():
@@ -44,6 +46,44 @@ def test_numeric_results_decide():
                      "text:fit-period": {"value": 0.30, "err": 0.001}}, claims=fits)
     by = {v.claim_id: v.verdict for v in out.verdicts}
     assert by["text:fit-displacement"] == "holds" and by["text:fit-period"] == "fails"
+
+
+def test_with_numerics_applies_answers_without_rerunning_the_checks(monkeypatch):
+    from theory.checks import CHECKS
+
+    fits = [c for c in CLAIMS if c.id in ("text:fit-displacement", "text:fit-period",
+                                          "text:fig2-caption")]
+    audit = run_audit(claims=fits)
+    assert set(audit.requests()) == {"text:fit-displacement", "text:fit-period"}
+    for cid in list(CHECKS):  # a re-run of any check would now raise
+        monkeypatch.setitem(CHECKS, cid, None)
+    answers = {"text:fit-displacement": {"value": -0.0834, "err": 0.0002},
+               "text:fit-period": {"value": 0.30, "err": 0.001}}
+    done = audit.with_numerics(answers)
+    by = {v.claim_id: v for v in done.verdicts}
+    assert by["text:fit-displacement"].verdict == "holds"
+    assert by["text:fit-period"].verdict == "fails"
+    assert by["text:fig2-caption"] is audit.verdicts[2]  # untouched
+    assert by["text:fit-period"].request is audit.verdicts[1].request
+    assert audit.summary["needs-numerics"] == 2 and done.summary["needs-numerics"] == 0
+    assert done.requests() == {}
+
+
+def test_claims_carry_their_derivations():
+    """eqs. 12-14 have steps; the Bessel matching is one object shared by the claims on it."""
+    ids = ("eq7", "text:xi", "text:gamma", "text:theta", "text:nu", "eq12", "eq13", "eq14",
+           "text:continuum-definitions", "text:string-speed", "text:normal-mode", "eq5",
+           "text:mu_n", "text:mu_1")
+    audit = run_audit(claims=[c for c in CLAIMS if c.id in ids])
+    by = {v.claim_id: v for v in audit.verdicts}
+    shared = {id(by[cid].derivation) for cid in ("eq7", "text:xi", "text:gamma", "text:theta",
+                                                 "text:nu")}
+    assert len(shared) == 1
+    rows = {r["id"]: r for r in audit.to_json()["claims"]}
+    for cid in ("eq12", "eq13", "eq14"):
+        steps = rows[cid]["derivation"]["steps"]
+        assert steps and all(s["latex"] and s["rule"] for s in steps)
+    assert rows["text:normal-mode"]["derivation"] is None
 
 
 @pytest.mark.slow

@@ -2,7 +2,7 @@
 
 import sympy as sp
 
-from theory.simulation import half_unit, judge_numeric, numeric_check, z_score
+from theory.simulation import fit_request, half_unit, judge_numeric, z_score
 
 
 def test_z_score_hertz():
@@ -12,9 +12,9 @@ def test_z_score_hertz():
 
 
 def test_judge_numeric():
-    req = numeric_check({"observable": "A_max", "value": sp.Rational("-0.0835"),
-                         "err": sp.Rational("0.0003"), "p": sp.Rational(3, 2),
-                         "v_i": sp.Rational(1, 10)})
+    req = fit_request({"observable": "A_max", "value": sp.Rational("-0.0835"),
+                       "err": sp.Rational("0.0003"), "p": sp.Rational(3, 2),
+                       "v_i": sp.Rational(1, 10)}, 2000)
     assert judge_numeric(req, {"value": -0.0836, "err": 0.0002})[0]
     assert not judge_numeric(req, {"value": -0.0900, "err": 0.0002})[0]
 

@@ -1,17 +1,21 @@
 """The audit: every claim of the paper checked on each run; nothing stored.
 
-``run_audit(numeric_results)`` turns ``needs-numerics`` into a computed verdict when the
-harness supplies ``{claim_id: {"value": x, "err": e}}`` (fits) or
-``{claim_id: {"holds": bool, "evidence": str}}`` (sweeps).
+``run_audit()`` runs the symbolic checks once; ``Audit.requests()`` lists what the harness must
+answer and ``Audit.with_numerics(results)`` applies its answers without re-running the checks:
+``{claim_id: {"value": x, "err": e}}`` for a fit request, ``{claim_id: {"holds": bool,
+"evidence": str}}`` for the others.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
 from theory.checks import CHECKS
 from theory.claims import CLAIMS, Claim, by_id
+from theory.latex import transcription
+from theory.request import NumericRequest
 from theory.simulation import judge_numeric
 from theory.verdict import VERDICTS, Verdict
 
@@ -39,12 +43,34 @@ class Audit:
             lines.append(f"- {v.claim_id} ({v.verdict}): {reason}")
         return "\n".join(lines)
 
-    def to_json(self) -> dict:
+    def requests(self) -> dict[str, NumericRequest]:
+        """{claim id: request} for the claims the harness must decide (needs-numerics)."""
+        return {v.claim_id: v.request for v in self.verdicts
+                if v.verdict == "needs-numerics" and v.request is not None}
+
+    def with_numerics(self, results: dict) -> Audit:
+        """This audit with the harness's ``results`` applied; the checks are not re-run."""
+        start = time.perf_counter()
+        verdicts = [_apply_numeric(v, results[v.claim_id])
+                    if v.verdict == "needs-numerics" and v.claim_id in results else v
+                    for v in self.verdicts]
+        return Audit(self.claims, verdicts, self.seconds + time.perf_counter() - start)
+
+    def to_json(self, latex: bool = True) -> dict:
+        """The audit as JSON; ``latex``: with each claim's transcription and derivation steps
+        rendered as LaTeX (about a second)."""
         by = {c.id: c for c in self.claims}
-        rows = [{"id": v.claim_id, "paper_ref": by[v.claim_id].paper_ref,
-                 "quote": by[v.claim_id].quote, "verdict": v.verdict, "evidence": v.evidence,
-                 "correction": v.correction, "rules": list(v.rules), "dimensions": v.dimensions,
-                 "numeric_check": v.numeric_check} for v in self.verdicts]
+        rows = []
+        for v in self.verdicts:
+            claim = by[v.claim_id]
+            row = {"id": v.claim_id, "paper_ref": claim.paper_ref, "quote": claim.quote,
+                   "verdict": v.verdict, "evidence": v.evidence, "correction": v.correction,
+                   "rules": list(v.rules), "dimensions": v.dimensions,
+                   "request": v.request.to_json() if v.request else None}
+            if latex:
+                row["asserted"] = transcription(claim.asserted)
+                row["derivation"] = v.derivation.to_json() if v.derivation else None
+            rows.append(row)
         return {"claims": rows, "summary": self.summary, "seconds": round(self.seconds, 2)}
 
 
@@ -61,21 +87,18 @@ def _apply_numeric(verdict: Verdict, result: dict) -> Verdict:
     if "holds" in result:
         ok, ev = bool(result["holds"]), str(result.get("evidence", ""))
     else:
-        ok, ev = judge_numeric(verdict.numeric_check, result)
-    return Verdict(verdict.claim_id, "holds" if ok else "fails", f"{ev}; {verdict.evidence}",
-                   verdict.correction, verdict.rules + ("compare",), verdict.dimensions,
-                   verdict.numeric_check)
+        ok, ev = judge_numeric(verdict.request, result)
+    return dataclasses.replace(verdict, verdict="holds" if ok else "fails",
+                               evidence=f"{ev}; {verdict.evidence}",
+                               rules=verdict.rules + ("compare",))
 
 
 def run_audit(numeric_results: dict | None = None, claims=None) -> Audit:
-    """Check every claim; needs-numerics stays so unless ``numeric_results`` decides it."""
+    """Check every claim of ``claims`` (default: all) once; needs-numerics stays so unless
+    ``numeric_results`` decides it (``Audit.with_numerics``)."""
     start = time.perf_counter()
     claims = list(CLAIMS if claims is None else claims)
-    table = {c.id: c for c in claims}
-    verdicts = []
-    for claim in claims:
-        v = check_claim(claim, table)
-        if v.verdict == "needs-numerics" and numeric_results and claim.id in numeric_results:
-            v = _apply_numeric(v, numeric_results[claim.id])
-        verdicts.append(v)
-    return Audit(claims, verdicts, time.perf_counter() - start)
+    table = by_id() | {c.id: c for c in claims}  # claims not given: as the paper has them
+    audit = Audit(claims, [check_claim(claim, table) for claim in claims],
+                  time.perf_counter() - start)
+    return audit.with_numerics(numeric_results) if numeric_results else audit

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from theory.latex import to_latex
+
 RULES = (
     "definition", "substitute", "differentiate", "expand to first order", "equilibrium",
     "continuum limit", "separate variables", "match to Bessel's equation",
@@ -35,17 +37,46 @@ class Step:
         if self.rule not in RULES:
             raise ValueError(f"unknown rule {self.rule!r}")
 
+    def to_json(self) -> dict:
+        """The step with its output as LaTeX."""
+        return {"rule": self.rule, "inputs": list(self.inputs), "latex": to_latex(self.output),
+                "note": self.note}
+
 
 @dataclass
 class Derivation:
-    """A named chain of steps; ``result`` is the output of the last step."""
+    """A named chain of steps; ``result`` is the output of the last step.
+
+    The name is stable: a derivation several claims rest on is one object under one name.
+    """
 
     name: str
     steps: list[Step] = field(default_factory=list)
+    _parts: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @classmethod
+    def single(cls, name: str, rule: str, inputs, output, note: str = "") -> Derivation:
+        """A derivation of one step."""
+        d = cls(name)
+        d.add(rule, inputs, output, note)
+        return d
 
     def add(self, rule: str, inputs, output, note: str = ""):
         self.steps.append(Step(rule, tuple(inputs), output, note))
         return output
+
+    def part(self, start: int, stop: int | None = None) -> Derivation:
+        """Steps ``start:stop`` as a derivation of their own, one object per slice."""
+        stop = len(self.steps) if stop is None else stop
+        if (start, stop) not in self._parts:
+            which = f"step {start + 1}" if stop == start + 1 else f"steps {start + 1}-{stop}"
+            self._parts[start, stop] = Derivation(f"{self.name}, {which}",
+                                                  list(self.steps[start:stop]))
+        return self._parts[start, stop]
+
+    def to_json(self) -> dict:
+        """The name and the steps, each output rendered as LaTeX."""
+        return {"name": self.name, "steps": [s.to_json() for s in self.steps]}
 
     @property
     def result(self):

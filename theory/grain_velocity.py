@@ -8,12 +8,13 @@ the power counting of [HJK eq. 12] term by term, for a wavenumber ``k ~ h^s``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
 
 from theory import model as M
-from theory.derivation import Derivation, exponent_of, simplify_positive
+from theory.derivation import Derivation, exponent_of, simplify_positive, vanishes
 
 S = sp.Symbol("s", real=True)  # exponent of k(h)
 
@@ -52,6 +53,7 @@ def wavenumber_exponent(k_def: sp.Expr, vph_exp: sp.Expr) -> sp.Expr:
     return simplify_positive(exponent_of(hk, M.h))
 
 
+@lru_cache(maxsize=8)
 def power_counting(a_psi, mu_exp, vph_exp, k_def) -> Derivation:
     """The relations for beta that [HJK eq. 12] gives, one per term of its right side."""
     d = Derivation("power counting of eq. 12")
@@ -87,3 +89,50 @@ def period_and_wavelength(a_psi, beta_val, alpha_val, vph_exp) -> dict[str, sp.E
     """``T = A/v``, ``1/omega`` and ``lambda = T v_ph`` exponents [HJK eqs. 17-18]."""
     return {"T=A/v": sp.expand(a_psi - beta_val), "T=1/omega": sp.expand(-alpha_val),
             "lambda": sp.expand(-alpha_val + vph_exp)}
+
+
+# the two readings of the paper's wavenumber [HJK eq. 14]: as written, and as omega / v_ph
+CONVENTIONS = (("k = v_ph/omega", M.v_ph / M.omega), ("k = omega/v_ph", M.omega / M.v_ph))
+PHYSICAL = "k = omega/v_ph"
+
+
+@dataclass(frozen=True)
+class Balance:
+    """Which terms of [HJK eq. 12] a relation for beta balances, and which term dominates.
+
+    ``matches``: (convention, term, whether that term dominates) for each term whose balance
+    gives the relation; ``dominant``: convention -> (dominant term or None, its relation).
+    """
+
+    holds: bool
+    matches: tuple[tuple[str, str, bool], ...]
+    dominant: dict
+
+
+def _dominant_term(terms: dict, p_samples) -> str | None:
+    """The term with the largest depth exponent at every sampled p (None if it changes)."""
+    dominant = max(terms, key=lambda name: terms[name].subs(M.p, 2))
+    for q in p_samples:
+        top = sp.Max(*[terms[x].subs(M.p, q) for x in terms])
+        if not vanishes(top - terms[dominant].subs(M.p, q))[0]:
+            return None
+    return dominant
+
+
+@lru_cache(maxsize=8)
+def dominant_balance(beta_rel, a_psi, mu_exp, vph_exp, alpha_star) -> Balance:
+    """Whether ``beta_rel`` is the dominant balance of [HJK eq. 12] with k = omega/v_ph.
+
+    Dominance is judged at the paper's own alpha [HJK eq. 16] (``alpha_star``) on
+    ``M.P_SAMPLES[::6]`` (p = 1 to 10).
+    """
+    matches, dominant = [], {}
+    for label, k_def in CONVENTIONS:
+        pc = power_counting(a_psi, mu_exp, vph_exp, k_def)
+        at = {name: e.subs(M.alpha, alpha_star) for name, e in pc.terms.items()}
+        top = _dominant_term(at, M.P_SAMPLES[::6])
+        matches += [(label, name, name == top) for name, rel in pc.relations.items()
+                    if vanishes(sp.sympify(rel) - sp.sympify(beta_rel))[0]]
+        dominant[label] = (top, pc.relations.get(top))
+    holds = any(label == PHYSICAL and is_top for label, _, is_top in matches)
+    return Balance(holds, tuple(matches), dominant)

@@ -18,7 +18,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
-from theory.derivation import Derivation
+from theory.derivation import Derivation, vanishes
 
 K = sp.Symbol("k", positive=True)
 W = sp.Symbol("omega", positive=True)
@@ -78,3 +78,26 @@ def exponents(displacement: sp.Expr, phase_velocity: sp.Expr) -> dict[str, sp.Ex
         "period": T,
         "wavelength": sp.piecewise_fold(phase_velocity + T),
     }
+
+
+@lru_cache(maxsize=8)
+def pieces(exponent: sp.Expr) -> tuple[tuple[sp.Expr, sp.Set], ...]:
+    """(branch, region of P_DOMAIN) for each branch of a Piecewise exponent in p."""
+    branches = exponent.args if isinstance(exponent, sp.Piecewise) else ((exponent, True),)
+    out, covered = [], sp.S.EmptySet
+    for expr, cond in branches:
+        region = (M.P_DOMAIN if cond is sp.true else
+                  sp.solveset(cond, M.p, sp.Interval.open(0, sp.oo)).intersect(M.P_DOMAIN))
+        region = region - covered
+        covered = covered | region
+        out.append((expr, region))
+    return tuple(out)
+
+
+def agreement_domain(exponent: sp.Expr, asserted: sp.Expr) -> sp.Set:
+    """The part of P_DOMAIN where the Piecewise ``exponent`` equals ``asserted``."""
+    domain = sp.S.EmptySet
+    for expr, region in pieces(exponent):
+        if vanishes(sp.sympify(expr) - sp.sympify(asserted))[0]:
+            domain = domain | region
+    return domain

@@ -28,6 +28,7 @@ import sympy as sp
 # The exponent of the contact force F = eta delta^p [HJK eq. 1]; p >= 1 where the paper uses it.
 p = sp.Symbol("p", positive=True)
 P_DOMAIN = sp.Interval(1, sp.oo)
+P_SAMPLES = [sp.Rational(k, 4) for k in range(4, 41)]  # p = 1, 5/4, ..., 10: checks' grid
 HERTZ_P = sp.Rational(3, 2)
 
 m, g, eta, Delta0 = sp.symbols("m g eta Delta0", positive=True)

@@ -1,7 +1,8 @@
 """The paper's simulation results (text after [HJK eq. 19], Figs. 2-3) against the theory.
 
 The fitted exponents themselves are for the harness (verification/) to reproduce; here they are
-compared with the theory's exponents at p = 3/2 with the paper's own error bars.
+compared with the theory's exponents at p = 3/2 with the paper's own error bars, and the
+requests for the harness are made from the claims' transcriptions.
 """
 
 from __future__ import annotations
@@ -10,7 +11,15 @@ import sympy as sp
 
 from theory import model as M
 from theory.exponents import OBSERVABLE_EXPONENTS, exponent
+from theory.request import NumericRequest, PaperFit, Scenes
 from theory.verdict import Z_AGREE
+
+R = sp.Rational
+# the audit's samples of the p axis of Fig. 3 (1 to 6): quarter steps up to p = 2, where the
+# paper sees agreement, then the large p where it sees the deviation
+FIG3_P = (1, R(5, 4), R(3, 2), R(7, 4), 2, R(5, 2), 3, 4, 5, 6)
+# the samples of p for the exponents of [HJK eq. 15] [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]
+EXPONENT_P = (R(5, 4), R(3, 2), 2, R(5, 2), 4, 6)
 
 
 def z_score(observable: str, value: sp.Expr, err: sp.Expr, p_value: sp.Expr,
@@ -20,14 +29,22 @@ def z_score(observable: str, value: sp.Expr, err: sp.Expr, p_value: sp.Expr,
     return theory, (value - theory) / err
 
 
-def numeric_check(asserted: dict) -> dict:
-    """The machine-readable request for the harness: what to simulate and what to compare."""
+def scenes(claims: dict, p_values) -> Scenes:
+    """The paper's scenes at ``p_values``: its impulse and chain length as transcribed."""
+    return Scenes(tuple(float(q) for q in p_values),
+                  float(claims["text:weak-impulse"].asserted["v_i"]),
+                  int(claims["text:chain-length"].asserted["N"]))
+
+
+def fit_request(asserted: dict, N: int) -> NumericRequest:
+    """The request for one fitted exponent: simulate its scene, compare with the paper's fit."""
     obs = asserted["observable"]
     theory, _ = z_score(obs, asserted["value"], asserted["err"], asserted["p"])
-    return {"observable": obs, "p": float(asserted["p"]), "v_i": float(asserted["v_i"]),
-            "N": 2000, "paper_value": float(asserted["value"]),
-            "paper_err": float(asserted["err"]), "theory": float(theory),
-            "exponent": OBSERVABLE_EXPONENTS[obs]}
+    fit = PaperFit(float(asserted["value"]), float(asserted["err"]), float(theory),
+                   OBSERVABLE_EXPONENTS[obs])
+    return NumericRequest("fit", (obs,), Scenes((float(asserted["p"]),),
+                                                float(asserted["v_i"]), int(N)),
+                          paper_fit=fit)
 
 
 def half_unit(quoted: str) -> sp.Rational:
@@ -36,10 +53,11 @@ def half_unit(quoted: str) -> sp.Rational:
     return sp.Rational(1, 2) / 10**decimals
 
 
-def judge_numeric(request: dict, result: dict) -> tuple[bool, str]:
+def judge_numeric(request: NumericRequest, result: dict) -> tuple[bool, str]:
     """Compare a harness result {"value", "err"} with the paper's fit (2 combined sigma)."""
+    paper = request.paper_fit
     value, err = float(result["value"]), float(result.get("err", 0.0))
-    sigma = (err**2 + request["paper_err"] ** 2) ** 0.5
-    z = (value - request["paper_value"]) / sigma if sigma > 0 else float("inf")
+    sigma = (err**2 + paper.err ** 2) ** 0.5
+    z = (value - paper.value) / sigma if sigma > 0 else float("inf")
     return abs(z) <= Z_AGREE, (f"harness {value:.4f}±{err:.4f} vs paper "
-                                    f"{request['paper_value']}±{request['paper_err']}: z={z:+.2f}")
+                               f"{paper.value}±{paper.err}: z={z:+.2f}")

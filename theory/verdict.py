@@ -12,6 +12,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from theory.derivation import Derivation
+    from theory.request import NumericRequest
 
 VERDICTS = (
     "holds", "holds-with-correction", "fails", "regime-limited", "not-checkable",
@@ -57,7 +62,8 @@ def fit_verdict(z: float) -> str:
 
 @dataclass
 class Verdict:
-    """The computed verdict on one claim, with what was compared and the residual."""
+    """The computed verdict on one claim with its whole story: what was compared, the
+    residual, our Derivation of it and, where numbers must decide, the typed request."""
 
     claim_id: str
     verdict: str
@@ -65,7 +71,8 @@ class Verdict:
     correction: str | None = None
     rules: tuple[str, ...] = ()
     dimensions: str = "n/a"
-    numeric_check: dict | None = None
+    request: NumericRequest | None = None
+    derivation: Derivation | None = None
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:

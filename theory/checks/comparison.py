@@ -1,0 +1,47 @@
+"""How a check compares and words what it found: identity of expressions, short forms,
+intervals of p, dimensional checks."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from theory import model as M
+from theory.derivation import vanishes
+from theory.dimensions import DimensionError, check_relation, dimension_of, format_dimension
+
+SHORT_OPS = 30  # factor a rational function of p for the evidence only when it is this small
+
+
+def same(a, b) -> bool:
+    """Whether ``a`` and ``b`` are identical (theory.derivation.vanishes on the difference)."""
+    return vanishes(sp.sympify(a) - sp.sympify(b))[0]
+
+
+def fmt(e) -> str:
+    """A short text form: a small rational function of p factored."""
+    e = sp.powsimp(sp.sympify(e), force=True)
+    only_p = e.free_symbols <= {M.p}
+    return sp.sstr(sp.factor(e) if only_p and e.is_rational_function()
+                   and sp.count_ops(e) < SHORT_OPS else e)
+
+
+def dims(lhs, rhs, functions=None) -> str:
+    """The dimensional check of ``lhs = rhs`` in words."""
+    return check_relation(lhs, rhs, functions=functions)[1]
+
+
+def argument_dims(expr, what: str = "arguments of exp and H dimensionless") -> str:
+    """Dimensional check of an expression (sums of like terms, pure-number arguments)."""
+    try:
+        d = dimension_of(expr)
+    except DimensionError as exc:
+        return f"inconsistent: {exc}"
+    return f"consistent ({what}) [{format_dimension(d)}]"
+
+
+def interval(s: sp.Set) -> str:
+    """An interval as [a, b) etc."""
+    if isinstance(s, sp.Interval):
+        return (f"{'(' if s.left_open else '['}{s.start}, {s.end}"
+                f"{')' if s.right_open else ']'}")
+    return sp.sstr(s)

@@ -1,0 +1,79 @@
+"""What a claim asks of the simulations where numbers must decide: a typed request.
+
+theory names the observables, the scenes (p values, v_i, N: the numbers of the claim's
+transcription) and the comparison; verification/verdicts.py answers each request by its kind:
+
+* ``fit``: one fitted exponent of the paper (text after [HJK eq. 19]) reproduced;
+* ``agreement-up-to``: measured exponents agree with theory at every listed p (Fig. 3);
+* ``deviation-at-large-p``: at large p the grain velocity deviates more than the displacement;
+* ``cause-is-nonlinearity``: the deviation vanishes where the chain is linear (weak impulse);
+* ``exponent-over-p``: an exponent of [HJK eq. 15] [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]
+  across p, against the paper's and an alternative derivation (decided symbolically; the
+  request says which simulations would show it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+KINDS = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",
+         "exponent-over-p")
+
+
+@dataclass(frozen=True)
+class Scenes:
+    """The simulations a request needs: every p at one impulse and chain length."""
+
+    p_values: tuple[float, ...]
+    v_i: float
+    N: int
+
+    def __post_init__(self) -> None:
+        if not self.p_values or self.v_i <= 0 or self.N < 2:
+            raise ValueError(f"scenes need p values, v_i > 0 and N >= 2, got {self}")
+
+
+@dataclass(frozen=True)
+class PaperFit:
+    """The paper's fitted exponent with its error, and theory's exponent at the same p."""
+
+    value: float
+    err: float
+    theory: float
+    exponent: str
+
+
+@dataclass(frozen=True)
+class NumericRequest:
+    """One question for the harness: which observables, which scenes, which comparison."""
+
+    kind: str
+    observables: tuple[str, ...]
+    scenes: Scenes
+    theory: str = "paper"
+    alternative: str | None = None
+    paper_fit: PaperFit | None = None
+    cause: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"request kind must be one of {KINDS}, got {self.kind!r}")
+        if not self.observables:
+            raise ValueError("a request names at least one observable")
+        if self.kind == "fit" and (self.paper_fit is None or len(self.scenes.p_values) != 1
+                                   or len(self.observables) != 1):
+            raise ValueError("a fit request is one observable at one p with the paper's fit")
+        if self.kind == "cause-is-nonlinearity" and not self.cause:
+            raise ValueError("a cause request names the cause")
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, doc: dict) -> NumericRequest:
+        fit = doc.get("paper_fit")
+        scenes = doc["scenes"]
+        return cls(doc["kind"], tuple(doc["observables"]),
+                   Scenes(tuple(scenes["p_values"]), scenes["v_i"], scenes["N"]),
+                   doc.get("theory", "paper"), doc.get("alternative"),
+                   PaperFit(**fit) if fit else None, doc.get("cause"))

@@ -1,0 +1,93 @@
+"""The numerical jobs of the report, each a top-level function a worker process can run: the
+Fig. 1/2 run at the Hertzian p = 3/2, the continuum-limit convergence (numerics/spectrum.py),
+the Hankel accuracy map (numerics/hankel_accuracy.py), the exponent formulas for Fig. 3, and
+the work-precision studies where verification/precision.py exists."""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+
+from verification.cache import Cache, json_safe
+
+FIG1_DEPTHS = (0.1, 0.25, 0.4, 0.55, 0.7)  # of N: where the front is in each Fig. 1 snapshot
+THEORY_CURVE_POINTS = 101
+PRECISION_REPEAT = 2  # granaudit precision's default: its cached document is reused
+
+
+def exponent_formulas() -> dict:
+    """The six exponents (paper's, lattice dispersion) as LaTeX, and curves over p for Fig. 3."""
+    import sympy as sp
+
+    from theory.exponents import OBSERVABLE_EXPONENTS, SETS, numeric
+
+    latex = {which: {k: sp.latex(v) for k, v in fn().items()} for which, fn in SETS.items()}
+    ps = np.linspace(1.0, 6.0, THEORY_CURVE_POINTS)
+    curves = {obs: {which: [float(numeric(obs, which)(float(q))) for q in ps] for which in SETS}
+              for obs in OBSERVABLE_EXPONENTS}
+    return {"latex": latex, "observable_exponents": dict(OBSERVABLE_EXPONENTS),
+            "curve_p": ps.tolist(), "curves": curves}
+
+
+def figure12_job(p: float, v_i: float, N: int) -> dict:
+    """The Fig. 1 snapshots and Fig. 2 leading peaks of the harness's baseline run."""
+    from numerics.plan import front_time
+    from numerics.trajectory import simulate
+    from verification.exponents import harness_scene, reflection_times
+    from verification.observables import measure
+
+    traj = simulate(harness_scene(p, v_i, N))
+    obs = measure(traj, reflection_times(traj))
+    want = [front_time(traj.scene, f * N) for f in FIG1_DEPTHS]
+    rows = sorted({int(np.argmin(np.abs(traj.snapshot_t - t))) for t in want})
+    peaks = {name: dict(zip(("h", "value"), obs.series(name, "first"), strict=True))
+             for name in ("A_max", "v_max")}
+    return {"p": p, "v_i": v_i, "N": N, "grain": list(range(1, N + 1)),
+            "snapshot_t": traj.snapshot_t[rows], "snapshot_u": traj.snapshot_u[rows],
+            "snapshot_v": traj.snapshot_v[rows], "peaks": peaks,
+            "energy_drift_rel": traj.energy_drift_rel}
+
+
+def spectrum_job(ps, ladder) -> dict:
+    """Continuum-limit error of the lowest mode against N (frequency and shape)."""
+    from numerics.spectrum import convergence
+
+    out = {}
+    for p in ps:
+        fits = {q: convergence(p, ladder, quantity=q) for q in ("omega", "shape")}
+        out[f"{p:g}"] = {"p": p, "ladder": list(ladder),
+                         **{q: {"errors": list(f.errors), "order": f.order,
+                                "constant": f.constant} for q, f in fits.items()}}
+    return out
+
+
+def hankel_job(ps, xs) -> dict:
+    """Certified correct digits of every H^(1)_nu evaluator on the (p, x) grid."""
+    from numerics.hankel_accuracy import accuracy_map, evaluators
+
+    m = accuracy_map(ps, xs)
+    m["nominal"] = {name: e.nominal_digits for name, e in evaluators().items()}
+    return m
+
+
+def precision_studies(cache: Cache, quick: bool) -> dict | None:
+    """The work-precision document of verification/precision.py (None where it is absent).
+
+    The full study is used when ``granaudit precision`` has cached it; otherwise the quick
+    study is run (after the sweep: its wall times need a quiet machine) and cached under the
+    same key as ``granaudit precision --quick``.  A quick report runs none.
+    """
+    try:
+        precision = importlib.import_module("verification.precision")
+    except ImportError:
+        return None
+    for q in (True,) if quick else (False, True):
+        hit = cache.get("precision", quick=q, repeat=PRECISION_REPEAT)
+        if hit is not None:
+            return hit
+    if quick:  # the tests' report: seconds, so only a study computed before
+        return {"skipped": "quick report: the work-precision study is not run (none cached)"}
+    doc = json_safe(precision.precision_document(True, PRECISION_REPEAT))
+    cache.put("precision", doc, quick=True, repeat=PRECISION_REPEAT)
+    return doc
