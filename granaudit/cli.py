@@ -15,7 +15,7 @@ import sys
 SUBCOMMANDS = {
     "audit": "every claim of the paper with its computed verdict",
     "simulate": "one scene of the discrete chain [HJK eq. 1]",
-    "spectrum": "discrete against continuum normal modes [HJK eqs. 3, 5]",
+    "spectrum": "discrete against continuum normal modes [HJK eq. 3] [HJK eq. 5]",
     "exponents": "fitted depth exponents of one scene, with errors, against theory",
     "sweep": "exponents over ranges of p and v_i",
     "check-formula": "a candidate exponent formula in p against simulations",

@@ -1,4 +1,5 @@
-"""The continuum normal modes of [HJK eqs. 5-8] in mpmath, at any working precision.
+"""The continuum normal modes of [HJK eq. 5] [HJK eq. 6] [HJK eq. 7] [HJK eq. 8] in mpmath,
+at any working precision.
 
 The depth function is ``u_zeta(h) = h^xi H^(1)_nu(theta h^gamma)`` [HJK eq. 7] with
 ``xi = 1/(2p)``, ``gamma = (1 + 1/p)/2``, ``theta = zeta/gamma``, ``nu = xi/gamma = 1/(1+p)``

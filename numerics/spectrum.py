@@ -162,8 +162,8 @@ def grain_depth(N: int, wall_offset: float = WALL_OFFSET) -> np.ndarray:
 def continuum_modes(scene: Scene, modes: int, wall_offset: float = WALL_OFFSET) -> Modes:
     """omega_k = sqrt(mu_1/m) gamma j_{-nu,k} H^-gamma and u = h^xi J_{-nu}(theta_k h^gamma).
 
-    [HJK eqs. 5-7] with free top and the wall at H = N + wall_offset (module doc); shapes are
-    sampled at the grains' depths and normalized like the discrete ones.
+    [HJK eq. 5] [HJK eq. 6] [HJK eq. 7] with free top and the wall at H = N + wall_offset
+    (module doc); shapes are sampled at the grains' depths and normalized like the discrete ones.
     """
     if not 1 <= modes <= scene.N:
         raise ValueError(f"modes must be in 1..N={scene.N}, got {modes!r}")

@@ -1,4 +1,5 @@
-"""numerics/hankel.py: the normal modes of [HJK eqs. 5-8] in mpmath."""
+"""numerics/hankel.py: the normal modes of [HJK eq. 5] [HJK eq. 6] [HJK eq. 7] [HJK eq. 8]
+in mpmath."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Hankel asymptotics [HJK eqs. 8-10] and phase/group velocity [HJK eq. 11]."""
+"""Hankel asymptotics [HJK eq. 8] [HJK eq. 9] [HJK eq. 10] and phase/group velocity [HJK eq. 11]."""
 
 import sympy as sp
 

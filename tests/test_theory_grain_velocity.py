@@ -1,4 +1,5 @@
-"""Power counting of [HJK eq. 12] and the exponent algebra [HJK eqs. 15-18]."""
+"""Power counting of [HJK eq. 12] and the exponent algebra [HJK eq. 15] [HJK eq. 16]
+[HJK eq. 17] [HJK eq. 18]."""
 
 import sympy as sp
 

@@ -1,4 +1,4 @@
-"""Change of variable [HJK eq. 2] and linearization [HJK eqs. 3-4]."""
+"""Change of variable [HJK eq. 2] and linearization [HJK eq. 3] [HJK eq. 4]."""
 
 import sympy as sp
 

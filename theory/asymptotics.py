@@ -1,4 +1,5 @@
-"""Large-depth asymptotics of the normal mode [HJK eqs. 8-10] and its phase velocity [HJK eq. 11].
+"""Large-depth asymptotics of the normal mode [HJK eq. 8] [HJK eq. 9] [HJK eq. 10] and its
+phase velocity [HJK eq. 11].
 
 Rule (DLMF 10.17.5, A&S 9.2.3): ``H^(1)_nu(z) ~ sqrt(2/(pi z)) exp(i(z - nu pi/2 - pi/4))`` as
 z -> oo at fixed nu; the first correction is relative ``(4 nu^2 - 1)/(8 i z)``.
@@ -28,7 +29,8 @@ def hankel_rule_error(nus, z: float = 500.0) -> float:
 
 
 def asymptotic_mode(values: dict, frequency: sp.Expr) -> Derivation:
-    """``u`` and ``psi`` at large h from ``u = h^xi H^(1)_nu(theta h^gamma)`` [HJK eqs. 7-9]."""
+    """``u`` and ``psi`` at large h from ``u = h^xi H^(1)_nu(theta h^gamma)`` [HJK eq. 7]
+    [HJK eq. 8] [HJK eq. 9]."""
     d = Derivation("asymptotic expansion")
     xi, gam, th, nu = (values[s] for s in ("xi", "gamma", "theta", "nu"))
     z = th * M.h**gam

@@ -27,7 +27,7 @@ def normal_mode(frequency: sp.Expr, c1: sp.Expr) -> Derivation:
 
 
 def match_bessel(coefficients: dict) -> Derivation:
-    """Solve for (xi, gamma, theta, nu) from ``u'' + P u' + Q u = 0`` [HJK eq. 6 -> eq. 7]."""
+    """Solve for (xi, gamma, theta, nu) from ``u'' + P u' + Q u = 0`` [HJK eq. 6] -> [HJK eq. 7]."""
     d = Derivation("match to Bessel's equation")
     h = M.h
     P, Q = coefficients["u'"], coefficients["u"]

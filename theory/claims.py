@@ -260,6 +260,6 @@ def by_id() -> dict[str, Claim]:
 
 
 def equations() -> list[Claim]:
-    """The displayed equations, in the paper's numbering [HJK eqs. 1-19]."""
+    """The displayed equations, in the paper's numbering (1 to 19)."""
     eqs = [c for c in CLAIMS if c.paper_ref.startswith("eq:")]
     return sorted(eqs, key=lambda c: int(c.paper_ref[3:]))

@@ -48,7 +48,8 @@ SYMBOLS = {
     M.theta: si(sp.S(1), -(1 + 1 / M.p) / 2),
     M.k: si(1 / length),
 }
-# mu(n) of [HJK eq. 3] is a force constant; mu(h) of [HJK eqs. 5, 12] is the profile h^(1-1/p)
+# mu(n) of [HJK eq. 3] is a force constant; mu(h) of [HJK eq. 5] [HJK eq. 12] is the profile
+# h^(1-1/p)
 MU_PROFILE = si(sp.S(1), 1 - 1 / M.p)
 FUNCTIONS = {"z": LENGTH, "psi": LENGTH, "u": LENGTH, "v": si(velocity),
              "mu": si(force / length)}

@@ -1,8 +1,8 @@
 """Depth exponents of the signal, as sympy expressions in p taken from the derivation objects.
 
 ``paper_exponents()``: as the paper derives them — displacement [HJK eq. 10] and phase velocity
-[HJK eq. 11] from the Bessel/Hankel chain, grain velocity and frequency [HJK eqs. 15-16] by
-solving the paper's two relations, period and wavelength [HJK eqs. 17-18].
+[HJK eq. 11] from the Bessel/Hankel chain, grain velocity and frequency [HJK eq. 15] [HJK eq. 16] by
+solving the paper's two relations, period and wavelength [HJK eq. 17] [HJK eq. 18].
 ``lattice_dispersion_exponents()``: the auditor's alternative (theory/lattice_dispersion.py),
 equal to the paper's for 1 <= p < 3 and different for p > 3.
 
@@ -45,7 +45,8 @@ def mode_chain() -> dict:
 
 @lru_cache(maxsize=1)
 def paper_exponents() -> dict[str, sp.Expr]:
-    """The six depth exponents as the paper derives them [HJK eqs. 10, 11, 15-18]."""
+    """The six depth exponents as the paper derives them [HJK eq. 10] [HJK eq. 11] [HJK eq. 15]
+    [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]."""
     chain = mode_chain()
     a_psi = chain["mode"].amplitude_exponent
     vph = chain["phase"].exponent

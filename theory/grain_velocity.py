@@ -1,9 +1,11 @@
-"""Depth exponents of grain velocity and frequency [HJK eqs. 12-18], by power counting.
+"""Depth exponents of grain velocity and frequency by power counting: [HJK eq. 12]
+[HJK eq. 13] [HJK eq. 14] [HJK eq. 15] [HJK eq. 16] [HJK eq. 17] [HJK eq. 18].
 
 The paper sets ``omega ~ h^alpha``, ``v ~ h^beta``, ``psi ~ h^(a_psi) exp(i k h - i omega t)``
-[HJK eqs. 13-14], balances ``dv/dt = d/dh[mu dpsi/dh]`` [HJK eq. 12] and ``omega ~ v/psi``, and
-solves the two linear relations for (alpha, beta) [HJK eqs. 15-16].  ``balance_terms`` redoes
-the power counting of [HJK eq. 12] term by term, for a wavenumber ``k ~ h^s``.
+[HJK eq. 13] [HJK eq. 14], balances ``dv/dt = d/dh[mu dpsi/dh]`` [HJK eq. 12] and
+``omega ~ v/psi``, and solves the two linear relations for (alpha, beta) [HJK eq. 15]
+[HJK eq. 16].  ``balance_terms`` redoes the power counting of [HJK eq. 12] term by term, for
+a wavenumber ``k ~ h^s``; ``dominant_balance`` says which term dominates.
 """
 
 from __future__ import annotations
@@ -74,7 +76,7 @@ def frequency_relation(a_psi: sp.Expr) -> sp.Expr:
 
 
 def solve_exponents(beta_rel: sp.Expr, alpha_rel: sp.Expr) -> Derivation:
-    """Solve ``beta = beta_rel(alpha)``, ``alpha = alpha_rel(beta)`` [HJK eqs. 15-16]."""
+    """Solve ``beta = beta_rel(alpha)``, ``alpha = alpha_rel(beta)`` [HJK eq. 15] [HJK eq. 16]."""
     d = Derivation("exponents of v and omega")
     system = [sp.Eq(M.beta, beta_rel), sp.Eq(M.alpha, alpha_rel)]
     sol = sp.solve(system, [M.alpha, M.beta], dict=True)
@@ -86,7 +88,7 @@ def solve_exponents(beta_rel: sp.Expr, alpha_rel: sp.Expr) -> Derivation:
 
 
 def period_and_wavelength(a_psi, beta_val, alpha_val, vph_exp) -> dict[str, sp.Expr]:
-    """``T = A/v``, ``1/omega`` and ``lambda = T v_ph`` exponents [HJK eqs. 17-18]."""
+    """``T = A/v``, ``1/omega`` and ``lambda = T v_ph`` exponents [HJK eq. 17] [HJK eq. 18]."""
     return {"T=A/v": sp.expand(a_psi - beta_val), "T=1/omega": sp.expand(-alpha_val),
             "lambda": sp.expand(-alpha_val + vph_exp)}
 

@@ -1,8 +1,9 @@
-"""Change of variable [HJK eq. 2], linearization [HJK eqs. 3-4] and the force constants.
+"""Change of variable [HJK eq. 2], linearization [HJK eq. 3] [HJK eq. 4] and the force constants.
 
 All for an interior grain n with the bond above it (contact n-1 in granaudit's indexing) and the
 bond below it (contact n); ``convention`` is "free-top" (granaudit, the text after [HJK eq. 1],
-[HJK eq. 19]) or "eq3" (the loads implied by [HJK eqs. 2-3]: bond above grain n carries n m g).
+[HJK eq. 19]) or "eq3" (the loads implied by [HJK eq. 2] [HJK eq. 3]: bond above grain n
+carries n m g).
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ Errors of a run against the reference:
 * err_obs  - max over recorded grains of the relative error of the leading peaks u_max,
   v_max (verification/observables.leading_peaks);
 * err_exp  - max over A_max, v_max, T_max of |k - k_ref|, k the baseline exponent fitted
-  over FIT_RANGE [HJK eqs. 10, 15, 17]; N_lead (an integer count of grains, whose
+  over FIT_RANGE [HJK eq. 10] [HJK eq. 15] [HJK eq. 17]; N_lead (an integer count of grains, whose
   exponent moves in steps) is reported apart as err_exp_n_lead.
 
 The reference's own error is estimated by Richardson from the finest pefrl ladder point,
@@ -180,7 +180,8 @@ def on_grid(traj: Trajectory, K: int) -> np.ndarray:
 
 
 def base_exponents(traj: Trajectory) -> dict[str, float]:
-    """The baseline exponent per observable: first reading, FIT_RANGE [HJK eqs. 10-18]."""
+    """The baseline exponent per observable: first reading, FIT_RANGE [HJK eq. 10]
+    [HJK eq. 15] [HJK eq. 17] [HJK eq. 18]."""
     obs = measure(traj, reflection_times(traj))
     N = traj.scene.N
     out = {}
