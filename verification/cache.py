@@ -26,8 +26,8 @@ def code_version() -> str:
     """sha256 over the sources that produce results: any edit invalidates the cache."""
     digest = hashlib.sha256()
     for package in CODE_PACKAGES:
-        for path in sorted((ROOT / package).glob("*.py")):
-            digest.update(path.name.encode())
+        for path in sorted((ROOT / package).rglob("*.py")):  # subpackages too (theory/checks)
+            digest.update(str(path.relative_to(ROOT)).encode())
             digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 
