@@ -26,3 +26,19 @@ def test_paper_solution():
     sol = solve_exponents(sp.Rational(1, 4) - 5 / (4 * p) - 2 * alpha, frequency_relation(A_PSI))
     assert sp.simplify(sol.solution[beta] + (sp.Rational(1, 3) + 1 / p) / 4) == 0
     assert sp.simplify(sol.solution[alpha] - (sp.Rational(1, 6) - 1 / (2 * p))) == 0
+
+
+def test_dominant_balance_of_eq12():
+    """The paper's beta relation is a subdominant term of eq. 12 with k = omega/v_ph."""
+    from theory.claims import by_id
+    from theory.exponents import exponent
+    from theory.grain_velocity import PHYSICAL, dominant_balance
+
+    args = (exponent("displacement"), 1 - 1 / p, exponent("phase_velocity"),
+            exponent("frequency"))
+    paper = by_id()["text:beta-relation"].asserted["beta"]
+    b = dominant_balance(paper, *args)
+    assert not b.holds and b.matches and not any(top for _, _, top in b.matches)
+    top, relation = b.dominant[PHYSICAL]
+    assert top is not None
+    assert dominant_balance(relation, *args).holds  # the dominant term's own relation holds

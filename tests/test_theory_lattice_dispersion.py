@@ -19,3 +19,14 @@ def test_uniform_chain_airy_scaling():
 def test_broadening_stops_at_p_three():
     assert broadening().growth_domain == sp.Interval.Ropen(1, 3)
     assert broadening().period.subs(M.p, 4) == 0
+
+
+def test_pieces_and_agreement_domain():
+    from theory.lattice_dispersion import agreement_domain, pieces
+
+    expr = sp.Piecewise((1 - 1 / M.p, M.p < 3), (0, True))
+    regions = [region for _, region in pieces(expr)]
+    assert regions == [sp.Interval.Ropen(1, 3), sp.Interval(3, sp.oo)]
+    assert agreement_domain(expr, 1 - 1 / M.p) == sp.Interval.Ropen(1, 3)
+    assert agreement_domain(expr, 0) == sp.Interval(3, sp.oo)
+    assert agreement_domain(expr, M.p).is_empty

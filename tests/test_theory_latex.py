@@ -1,0 +1,33 @@
+"""sympy to LaTeX on the symbolic side (theory/latex.py) and a Derivation's JSON."""
+
+import sympy as sp
+
+from theory import model as M
+from theory.derivation import Derivation
+from theory.latex import to_latex, transcription
+
+
+def test_subscripted_symbols_keep_their_backslash():
+    psi_next = sp.Symbol("psi_{n+1}")
+    assert to_latex(psi_next) == r"\psi_{n+1}"
+
+
+def test_dicts_and_sequences():
+    assert to_latex({"xi": sp.Rational(1, 2)}) == r"\xi = \frac{1}{2}"
+    assert to_latex([1, M.p]) == r"1,\quad p"
+
+
+def test_transcription_leaves_words_out():
+    rows = transcription({"exponent": 1 - 1 / M.p, "observable": "A_max", "flag": True})
+    assert [r["key"] for r in rows] == ["exponent"]
+
+
+def test_derivation_json_and_parts():
+    d = Derivation("demo")
+    d.add("definition", ["eq1"], M.p)
+    d.add("differentiate", ["eq1"], M.p**2, "a note")
+    assert d.to_json() == {"name": "demo", "steps": [
+        {"rule": "definition", "inputs": ["eq1"], "latex": "p", "note": ""},
+        {"rule": "differentiate", "inputs": ["eq1"], "latex": "p^{2}", "note": "a note"}]}
+    assert d.part(1) is d.part(1)  # one object per slice: shared by the claims that use it
+    assert d.part(1).name == "demo, step 2" and d.part(0).name == "demo, steps 1-2"
