@@ -152,8 +152,8 @@ def _eq14(c, claims):
     coeff = c.asserted["phase"].coeff(M.phi)
     phase_ok = coeff.is_real is False or coeff == sp.I
     kind = "a phase" if phase_ok else "a real factor, not a phase"
-    d = Derivation.single("phase of the ansatz of eq. 14", "compare", ["eq14"], coeff,
-                          "the coefficient of phi in the exponent: i for a phase")
+    d = Derivation.single("phase of the ansatz of eq. 14", "compare", ["eq14"],
+                          sp.exp(coeff * M.phi), "the factor phi enters by: exp(i phi) for a phase")
     return verdict(c, "not-checkable", "ansatz; the phase difference phi enters as "
                    f"exp({sp.sstr(coeff)}*phi), {kind}",
                    None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",),
