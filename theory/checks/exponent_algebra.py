@@ -21,6 +21,7 @@ from theory.dimensions import MU_PROFILE, check_relation
 from theory.exponents import OBSERVABLE_EXPONENTS, lattice_dispersion_exponents, paper_exponents
 from theory.exponents import exponent as _exp
 from theory.grain_velocity import (
+    PHYSICAL,
     dominant_balance,
     frequency_relation,
     period_and_wavelength,
@@ -174,7 +175,7 @@ def _beta(c, claims):
     b = balance(c.asserted["beta"])
     matches = [f"the '{term}' term with {label}{' (dominant)' if top else ' (subdominant)'}"
                for label, term, top in b.matches]
-    top, relation = b.dominant["k = omega/v_ph"]
+    top, relation = b.dominant[PHYSICAL]
     degenerate = same(sp.solve(sp.Eq(M.alpha, frequency_relation(_exp("displacement"))),
                                M.beta)[0], relation)
     dependent = ", the same relation as omega ~ v/psi: the two equations are dependent"
