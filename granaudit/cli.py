@@ -21,6 +21,7 @@ SUBCOMMANDS = {
     "check-formula": "a candidate exponent formula in p against simulations",
     "precision": "speed against error of every numerical method",
     "report": "the whole audit as LaTeX (and PDF where TeX is installed)",
+    "lammps": "the scene as a LAMMPS deck; --run cross-checks the peaks against LAMMPS",
 }
 
 

@@ -1,0 +1,198 @@
+"""granaudit against LAMMPS on one scene: the leading velocity peaks of both engines.
+
+The deck (numerics/lammps_deck.py) uses granaudit's own plan: the same dt, steps and
+sampling, and velocity Verlet (LAMMPS fix nve) against granaudit's Stormer-Verlet
+(drift-kick-drift); both are the second-order Stormer-Verlet family.  Peaks are read from
+both series by verification/observables.py's leading_peaks.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from numerics.lammps_deck import DUMP_FILE, INPUT_FILE, Deck, make_deck, write_deck
+from numerics.scene import Scene
+from numerics.trajectory import simulate
+from verification.observables import leading_peaks
+
+LMP = "lmp"
+INSTALL_HINT = ("LAMMPS not found: install Debian's lammps package (apt-get install lammps) "
+                "or put an lmp executable on PATH")
+
+
+class LammpsMissing(RuntimeError):
+    """No usable lmp executable."""
+
+
+class LammpsFailed(RuntimeError):
+    """lmp ran and failed; the message carries its last error line."""
+
+
+@dataclass
+class LammpsSeries:
+    """LAMMPS's recorded grains in granaudit's convention (u, v, a along +depth)."""
+
+    scene: Scene
+    grains: np.ndarray
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+
+def find_lmp(exe: str | None = None) -> str:
+    """Path of lmp (or ``exe``); LammpsMissing with how to get it otherwise."""
+    path = shutil.which(exe or LMP)
+    if path is None:
+        raise LammpsMissing(INSTALL_HINT)
+    return path
+
+
+def lammps_info(exe: str) -> dict:
+    """Version line and MPI build of ``exe`` (from ``lmp -h``)."""
+    out = subprocess.run([exe, "-h"], capture_output=True, text=True, timeout=60).stdout
+    version = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", out)
+    mpi = re.search(r"^MPI v.*$", out, re.MULTILINE)
+    return {"lammps_version": version.group(1).strip() if version else "unknown",
+            "mpi": mpi.group(0).strip() if mpi else None,
+            "has_mpi": bool(mpi) and "STUBS" not in mpi.group(0)}
+
+
+def mpi_command(ranks: int, exe: str) -> list[str]:
+    """The command line for ``ranks`` MPI ranks; Open MPI refuses root without its flag."""
+    if ranks == 1:
+        return [exe]
+    mpirun = shutil.which("mpirun")
+    if mpirun is None:
+        raise LammpsMissing(f"{ranks} ranks need mpirun: install openmpi-bin")
+    root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+    return [mpirun, *root, "--oversubscribe", "-np", str(ranks), exe]
+
+
+def run_lammps(folder: str, exe: str, ranks: int = 1, timeout: float | None = None) -> float:
+    """Run the deck in ``folder``; returns lmp's wall time (s); LammpsFailed on error."""
+    cmd = [*mpi_command(ranks, exe), "-in", INPUT_FILE, "-log", "log.lammps", "-screen", "none",
+           "-nocite"]
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=timeout)
+    wall = time.perf_counter() - start
+    if proc.returncode != 0:
+        log = os.path.join(folder, "log.lammps")
+        text = open(log).read() if os.path.exists(log) else proc.stdout + proc.stderr
+        errors = [ln for ln in text.splitlines() if "ERROR" in ln] or text.splitlines()[-1:]
+        raise LammpsFailed(f"lmp exited {proc.returncode}: {errors[-1] if errors else '?'}")
+    return wall
+
+
+def loop_time(folder: str) -> float:
+    """LAMMPS's own 'Loop time of X' (the time stepping alone) from folder/log.lammps."""
+    text = open(os.path.join(folder, "log.lammps")).read()
+    found = re.findall(r"^Loop time of ([0-9.eE+-]+)", text, re.MULTILINE)
+    if not found:
+        raise LammpsFailed(f"no 'Loop time' in {folder}/log.lammps: the run did not finish")
+    return float(found[-1])
+
+
+def read_dump(path: str, deck: Deck) -> LammpsSeries:
+    """The dump (id z vz fz per recorded grain, sorted by id) as granaudit's u, v, a."""
+    grains = np.asarray(deck.plan.record)
+    n = len(grains)
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    block = 9 + n
+    count = len(lines) // block
+    steps = np.array([int(lines[b * block + 1]) for b in range(count)])
+    rows = [ln for b in range(count) for ln in lines[b * block + 9:(b + 1) * block]]
+    data = np.array(" ".join(rows).split(), dtype=float).reshape(count, n, 4)
+    if not np.array_equal(data[0, :, 0].astype(int), grains):
+        raise LammpsFailed(f"dump {path} does not hold the recorded grains {list(grains)}")
+    z_eq = deck.z[grains - 1]
+    return LammpsSeries(scene=deck.scene, grains=grains, t=steps * deck.plan.dt,
+                        u=-(data[:, :, 1] - z_eq), v=-data[:, :, 2],
+                        a=-data[:, :, 3] / deck.scene.m)
+
+
+def tolerance(deck: Deck, v_peaks: np.ndarray) -> dict:
+    """Relative tolerance on v_max, from the two errors that separate the engines.
+
+    * scheme: kick-drift-kick (LAMMPS) and drift-kick-drift (granaudit) Verlet share one
+      leapfrog core; on a mode of frequency omega their conserved modified energies,
+      v^2 + omega^2 x^2 (1 - (omega dt)^2/4) and v^2 (1 - (omega dt)^2/4) + omega^2 x^2,
+      weigh v against x differently by (omega dt)^2/4: at omega_max that bounds |dv/v|;
+    * rounding: LAMMPS holds absolute z ~ N diameter/2, resolved to half an ulp; a
+      position error e gives a velocity error ~ omega_max e, relative to the smallest
+      peak compared, accumulated as a random walk over the steps.
+
+    And an absolute tolerance on t_v_max, dt/2: the two forms share the leapfrog's phase
+    and stagger positions against velocities by half a step.  (v_max alone is blind to
+    a uniform stiffness error: the linear chain's velocities only rescale in time; the
+    peak times see it, t ~ eta^(-1/(2p)).)
+    """
+    dt_w = deck.plan.dt * deck.plan.omega_max
+    scheme = dt_w**2 / 4.0
+    rounding = (deck.plan.omega_max * deck.rounding_floor * math.sqrt(deck.plan.steps)
+                / float(np.min(np.abs(v_peaks))))
+    return {"v_max_rel": scheme + rounding, "scheme": scheme, "rounding": rounding,
+            "t_v_max_abs": 0.5 * deck.plan.dt, "dt_omega_max": dt_w}
+
+
+def cross_check(scene: Scene, folder: str, exe: str | None = None, ranks: int = 1,
+                timeout: float | None = None) -> dict:
+    """Write the deck for ``scene`` in ``folder``, run both engines, compare leading v peaks.
+
+    Returns a JSON-ready dict: lammps_version, deck, rows, tolerance, wall_s, ok.
+    """
+    lmp = find_lmp(exe)
+    info = lammps_info(lmp)
+    deck = make_deck(scene)
+    paths = write_deck(deck, folder)
+    wall_lammps = run_lammps(folder, lmp, ranks, timeout)
+    lam = leading_peaks(read_dump(os.path.join(folder, DUMP_FILE), deck))
+    traj = simulate(scene)
+    ours = leading_peaks(traj)
+    rows = []
+    for g, l in zip(ours, lam, strict=True):
+        diff = abs(l["v_max"] - g["v_max"]) / abs(g["v_max"])
+        rows.append({"grain": g["grain"], "v_max_granaudit": g["v_max"],
+                     "v_max_lammps": l["v_max"], "t_v_max_granaudit": g["t_v_max"],
+                     "t_v_max_lammps": l["t_v_max"], "rel_diff": diff,
+                     "t_diff": l["t_v_max"] - g["t_v_max"]})
+    tol = tolerance(deck, np.array([r["v_max_granaudit"] for r in rows]))
+    finite = all(math.isfinite(r["rel_diff"]) and math.isfinite(r["t_diff"]) for r in rows)
+    return {
+        **info, "ranks": ranks,
+        "deck": {"folder": folder, "files": paths, **deck.to_dict()},
+        "rows": rows, "tolerance": tol,
+        "max_rel_diff": max(r["rel_diff"] for r in rows),
+        "max_abs_t_diff": max(abs(r["t_diff"]) for r in rows),
+        "ok": finite and all(r["rel_diff"] <= tol["v_max_rel"]
+                             and abs(r["t_diff"]) <= tol["t_v_max_abs"] for r in rows),
+        "wall_s": {"lammps": wall_lammps, "lammps_loop": loop_time(folder),
+                    "granaudit": traj.wall_s},
+    }
+
+
+PROVENANCE_SCENE = Scene(p=1.5, v_i=0.1, N=200, record=(2, 10, 50, 150))  # ~1 s of lmp
+
+
+def provenance(scene: Scene = PROVENANCE_SCENE, exe: str | None = None) -> dict:
+    """The cross-check in a temporary folder, for the report's provenance: the full result
+    with ``available: True``, or ``available: False`` and why (LAMMPS absent or failing)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="granaudit-lammps-") as folder:
+        try:
+            result = cross_check(scene, folder, exe=exe)
+        except (LammpsMissing, LammpsFailed) as exc:
+            return {"available": False, "reason": str(exc)}
+    result["deck"].pop("files")
+    result["deck"].pop("folder")
+    return {"available": True, **result}
