@@ -7,6 +7,7 @@ tiny deck and shows that the generated deck avoids it.
 
 import json
 import os
+import pathlib
 import re
 import shutil
 import subprocess
@@ -34,7 +35,7 @@ def lmp():
 
 def thermo_first_row(folder) -> dict:
     """Step 0 of the thermo table in folder/log.lammps, by column name."""
-    lines = open(os.path.join(folder, "log.lammps")).read().splitlines()
+    lines = pathlib.Path(folder, "log.lammps").read_text().splitlines()
     head = next(i for i, ln in enumerate(lines) if ln.split()[:1] == ["Step"])
     return dict(zip(lines[head].split(), map(float, lines[head + 1].split()), strict=True))
 
@@ -44,7 +45,7 @@ def edited_deck(tmp_path, scene, *edits, run="run 0"):
     folder = str(tmp_path)
     write_deck(make_deck(scene), folder)
     path = os.path.join(folder, INPUT_FILE)
-    lines = [ln for ln in open(path).read().splitlines()
+    lines = [ln for ln in pathlib.Path(path).read_text().splitlines()
              if not any(ln.startswith(e) for e in edits) and not ln.startswith("run ")]
     with open(path, "w") as fh:
         fh.write("\n".join(lines + [run]) + "\n")
@@ -108,7 +109,7 @@ def test_trap_per_atom_references_need_the_atom_map(lmp, tmp_path):
     probe = 'variable top equal vz[1]\nrun 0\nprint "VZ1 ${top}"'
     with_map = edited_deck(tmp_path / "map", scene, run=probe)
     run_lammps(with_map, lmp)
-    assert "VZ1 -0.1" in open(os.path.join(with_map, "log.lammps")).read()
+    assert "VZ1 -0.1" in pathlib.Path(with_map, "log.lammps").read_text()
     without = edited_deck(tmp_path / "nomap", scene, "atom_modify", run=probe)
     with pytest.raises(lammps_check.LammpsFailed, match="without atom map"):
         run_lammps(without, lmp)

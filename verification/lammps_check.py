@@ -77,6 +77,11 @@ def mpi_command(ranks: int, exe: str) -> list[str]:
     return [mpirun, *root, "--oversubscribe", "-np", str(ranks), exe]
 
 
+def _read(path: str) -> str:
+    with open(path) as fh:
+        return fh.read()
+
+
 def run_lammps(folder: str, exe: str, ranks: int = 1, timeout: float | None = None) -> float:
     """Run the deck in ``folder``; returns lmp's wall time (s); LammpsFailed on error."""
     cmd = [*mpi_command(ranks, exe), "-in", INPUT_FILE, "-log", "log.lammps", "-screen", "none",
@@ -86,7 +91,7 @@ def run_lammps(folder: str, exe: str, ranks: int = 1, timeout: float | None = No
     wall = time.perf_counter() - start
     if proc.returncode != 0:
         log = os.path.join(folder, "log.lammps")
-        text = open(log).read() if os.path.exists(log) else proc.stdout + proc.stderr
+        text = _read(log) if os.path.exists(log) else proc.stdout + proc.stderr
         errors = [ln for ln in text.splitlines() if "ERROR" in ln] or text.splitlines()[-1:]
         raise LammpsFailed(f"lmp exited {proc.returncode}: {errors[-1] if errors else '?'}")
     return wall
@@ -94,7 +99,7 @@ def run_lammps(folder: str, exe: str, ranks: int = 1, timeout: float | None = No
 
 def loop_time(folder: str) -> float:
     """LAMMPS's own 'Loop time of X' (the time stepping alone) from folder/log.lammps."""
-    text = open(os.path.join(folder, "log.lammps")).read()
+    text = _read(os.path.join(folder, "log.lammps"))
     found = re.findall(r"^Loop time of ([0-9.eE+-]+)", text, re.MULTILINE)
     if not found:
         raise LammpsFailed(f"no 'Loop time' in {folder}/log.lammps: the run did not finish")
