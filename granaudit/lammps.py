@@ -3,9 +3,9 @@ leading velocity peaks against LAMMPS [HJK eq. 1]."""
 
 from __future__ import annotations
 
-import os
 import sys
 
+from granaudit.destination import writable_folder
 from granaudit.output import emit_json, emit_table
 from granaudit.simulate import grain_list
 from numerics.lammps_deck import make_deck, write_deck
@@ -25,25 +25,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--lmp", default=None, help="LAMMPS executable (default: lmp on PATH)")
 
 
-def check_out(folder: str) -> str:
-    """Create ``folder`` and prove it writable before any work; ValueError otherwise."""
-    try:
-        os.makedirs(folder, exist_ok=True)
-        probe = os.path.join(folder, ".granaudit-write-test")
-        with open(probe, "w"):
-            pass
-        os.remove(probe)
-    except OSError as exc:
-        raise ValueError(f"--out {folder!r} cannot be written: {exc.strerror or exc}") from None
-    return folder
-
-
 def run(args) -> int:
     scene = Scene(p=args.p, v_i=args.vi, N=args.N,
                   record=grain_list(args.record) if args.record else None)
     if args.ranks < 1:
         raise ValueError(f"--ranks must be >= 1, got {args.ranks}")
-    folder = check_out(args.out)
+    folder = str(writable_folder(args.out))
     if not args.run:
         deck = make_deck(scene)
         doc = {"deck": {"folder": folder, "files": write_deck(deck, folder), **deck.to_dict()}}

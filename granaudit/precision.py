@@ -58,8 +58,10 @@ def write_outputs(doc: dict, folder: str) -> list[str]:
 def run(args) -> int:
     if args.repeat < 1:
         raise ValueError(f"--repeat must be >= 1, got {args.repeat}")
-    if args.out and pathlib.Path(args.out).exists() and not pathlib.Path(args.out).is_dir():
-        raise ValueError(f"--out must name a folder, got the file {args.out!r}")
+    if args.out:
+        from granaudit.destination import writable_folder
+
+        writable_folder(args.out)
     doc = compute(args)
     if args.write_frontier:
         from verification import frontier

@@ -25,14 +25,13 @@ def add_arguments(parser) -> None:
 
 
 def _validated(args) -> pathlib.Path:
-    out = pathlib.Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out must be a folder, got the file {out}")
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
     if args.title is not None and not args.title.strip():
         raise ValueError("--title must not be empty")
-    return out
+    from granaudit.destination import writable_folder
+
+    return writable_folder(args.out)
 
 
 def _progress():

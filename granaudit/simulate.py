@@ -98,6 +98,10 @@ def run(args) -> int:
     scene = scene_of(args)
     if args.out and not args.out.endswith(".npz"):
         raise ValueError(f"--out must name a .npz file, got {args.out!r}")
+    if args.out:
+        from granaudit.destination import writable_file
+
+        writable_file(args.out)
     bar, tick = _progress()
     with bar:
         traj = simulate(scene, progress=tick)
