@@ -109,7 +109,9 @@ def relative_force(r: np.ndarray, law: ContactLaw) -> np.ndarray:
     """f(r) = max(1 + r, 0)^p - 1 without cancellation (the force law of [HJK eq. 1])."""
     r = np.asarray(r, dtype=float)
     x = np.maximum(r, -1.0)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    # overflow gives inf, the true value beyond double range: the plan reads it as "beyond
+    # any bound", a run as a failure (numerics/trajectory.py's health check)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         if law.kind == 1:  # p = 3/2: (1+r)^(3/2) - 1 = r (2 + r + s)/(1 + s), s = sqrt(1+r)
             s = np.sqrt(1.0 + x)
             closed = x * (2.0 + x + s) / (1.0 + s)
@@ -124,7 +126,7 @@ def relative_potential(r: np.ndarray, law: ContactLaw) -> np.ndarray:
     r = np.asarray(r, dtype=float)
     p = law.p
     series = r * _horner(r, law.pcoef)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # inf: as above
         closed = np.expm1((p + 1) * np.log1p(np.maximum(r, -1.0))) / (p + 1) - r
     out = np.where(np.abs(r) < law.radius, series, closed)
     return np.where(r > -1.0, out, -1.0 / (p + 1) - r)
