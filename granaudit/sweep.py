@@ -6,7 +6,7 @@ from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.ranges import p_range, value_list
 from verification.cache import Cache
-from verification.sweep import DEFAULT_P, DEFAULT_VI, regime_summary, sweep
+from verification.sweep import DEFAULT_P, DEFAULT_VI, failed_points, regime_summary, sweep
 
 
 def add_arguments(parser) -> None:
@@ -57,9 +57,10 @@ def run(args) -> int:
     finally:
         if executor:
             executor.shutdown(cancel_futures=True)
+    failed = failed_points(results)
     if args.json:
-        emit_json({"results": results, "regimes": regime_summary(results)})
-        return 0
+        emit_json({"results": results, "regimes": regime_summary(results), "failed": failed})
+        return _report_failed(failed)
     rows = []
     for r in results:
         for name, o in r["observables"].items():
@@ -68,4 +69,14 @@ def run(args) -> int:
                          _fmt(o["theory"]), _fmt(o["z"], 2), o["verdict"]])
     emit_table("sweep", ["p", "v_i", "observable", "exponent", "stat", "sys", "theory", "z",
                          "verdict"], rows, styles=verdict_style)
-    return 0
+    return _report_failed(failed)
+
+
+def _report_failed(failed: list[dict]) -> int:
+    """Exit 1 naming each point that failed or found no signal (every result is shown)."""
+    import sys
+
+    for f in failed:
+        print(f"granaudit sweep: failed: p = {f['p']:g}, v_i = {f['v_i']:g}: {f['reason']}",
+              file=sys.stderr)
+    return 1 if failed else 0

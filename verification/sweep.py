@@ -17,6 +17,7 @@ from concurrent.futures import (
     wait,
 )
 
+from numerics.trajectory import NumericalFailure
 from verification.cache import Cache
 from verification.exponents import compare, measure_exponents, theory_exponents
 
@@ -29,6 +30,25 @@ POLL_S = 0.2  # the main thread wakes this often, so Ctrl-C and SIGTERM act at o
 def exponents_job(p: float, v_i: float, N: int) -> dict:
     """One grid point, measured only (a top-level function: any executor can pickle it)."""
     return measure_exponents(p, v_i, N, theory=False)
+
+
+def failed_point(p: float, v_i: float, N: int, exc: Exception) -> dict:
+    """A grid point whose run failed: its scene and the reason, no observables (no cache)."""
+    return {"scene": {"p": p, "v_i": v_i, "N": N}, "observables": {},
+            "failed": " ".join(str(exc).split())}
+
+
+def failed_points(results: list[dict]) -> list[dict]:
+    """{p, v_i, reason} of every point that failed or whose fits found no signal."""
+    out = []
+    for r in results:
+        s = r["scene"]
+        reasons = ([r["failed"]] if "failed" in r else
+                   [f"{name}: {o.get('reason', 'no signal')}" for name, o in
+                    r["observables"].items() if o.get("verdict") == "no-signal"])
+        if reasons:
+            out.append({"p": s["p"], "v_i": s["v_i"], "reason": "; ".join(reasons)})
+    return out
 
 
 def with_theory(result: dict, theory: dict) -> dict:
@@ -69,8 +89,11 @@ def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
             finished, waiting = wait(waiting, timeout=POLL_S, return_when=FIRST_COMPLETED)
             for future in sorted(finished, key=futures.get):
                 i = futures[future]
-                result = future.result()
-                if cache:
+                try:
+                    result = future.result()
+                except NumericalFailure as exc:  # this point failed; the others still count
+                    result = failed_point(grid[i][0], grid[i][1], N, exc)
+                if cache and "failed" not in result:
                     cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
                 results[i] = result
                 done += 1
