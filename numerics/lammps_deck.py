@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from numerics import budget
 from numerics.chain import ContactLaw, static_overlap
 from numerics.plan import Plan, make_plan, top_compression
 from numerics.scene import Scene
@@ -38,6 +39,7 @@ HERTZ_P = 1.5
 TABLE_FORCE_ERROR = 1e-7  # relative: at the ~1e-7 rounding floor of absolute positions
 TABLE_INNER_FACTOR = 3.0  # table starts at overlap 3 x the largest expected: LAMMPS stops below
 TABLE_POINTS_MAX = 2_000_000  # ~130 MB of table file; beyond it the attained error is stated
+TABLE_POINTS_COARSE = 4096  # first grid, whose error predicts the one needed
 DATA_FILE, INPUT_FILE, TABLE_FILE, DUMP_FILE = "chain.data", "in.chain", "contact.table", "v.dump"
 TABLE_KEYWORD = "CONTACT"
 
@@ -117,27 +119,32 @@ def table_error(points: int, r_inner: float, overlap_min: float, scene: Scene) -
 def force_table(scene: Scene) -> ForceTable:
     """Grid for ``scene``: overlaps from delta_1/2 to TABLE_INNER_FACTOR x the largest reached.
 
-    Linear interpolation errs by h_r^2 |p (p - 1)|/(8 delta^2) relative at spacing h_r in r;
-    start there and double the points until the computed error meets TABLE_FORCE_ERROR.
+    Linear interpolation errs as the square of the spacing: from the error of a coarse
+    grid, predict the points that meet TABLE_FORCE_ERROR, then grow by 10% until the
+    computed error meets it (or TABLE_POINTS_MAX, whose error is then what is stated).
     """
     law = ContactLaw.of(scene)
     d0 = law.delta0
     reach = max(float(d0[-1]), float(d0[0]) * (1.0 + top_compression(scene, law)))
     r_inner = scene.diameter - TABLE_INNER_FACTOR * reach
     overlap_min = 0.5 * float(d0[0])
-    curvature = max(abs(scene.p * (scene.p - 1.0)), 0.25)
-    h_r = overlap_min * math.sqrt(8.0 * TABLE_FORCE_ERROR / curvature)
-    h_s = 2.0 * scene.diameter * h_r
-    points = min(TABLE_POINTS_MAX, int(math.ceil((scene.diameter**2 - r_inner**2) / h_s)) + 1)
-    err = table_error(points, r_inner, overlap_min, scene)
+    coarse = TABLE_POINTS_COARSE
+    err = table_error(coarse, r_inner, overlap_min, scene)
+    points = coarse
+    if err > TABLE_FORCE_ERROR:
+        points = min(TABLE_POINTS_MAX,
+                     int(math.ceil(coarse * math.sqrt(err / TABLE_FORCE_ERROR))) + 1)
+        err = table_error(points, r_inner, overlap_min, scene)
     while err > TABLE_FORCE_ERROR and points < TABLE_POINTS_MAX:
-        points = min(TABLE_POINTS_MAX, 2 * points)
+        points = min(TABLE_POINTS_MAX, int(1.1 * points) + 1)
         err = table_error(points, r_inner, overlap_min, scene)
     return ForceTable(points, r_inner, overlap_min, err)
 
 
 def make_deck(scene: Scene) -> Deck:
-    """The deck for ``scene`` with granaudit's own plan (same dt, steps and sampling)."""
+    """The deck for ``scene`` with granaudit's own plan (same dt, steps and sampling);
+    a chain beyond this machine's memory is refused first (numerics/budget.py)."""
+    budget.check_size(scene)
     plan = make_plan(scene)
     if scene.p == HERTZ_P:
         return Deck(scene, plan, "gran/hertz/history", hertz_kn(scene), None,
