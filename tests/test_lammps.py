@@ -117,11 +117,22 @@ def test_trap_per_atom_references_need_the_atom_map(lmp, tmp_path):
 
 def test_trap_mpi_as_root_needs_its_flag(monkeypatch):
     monkeypatch.setattr(shutil, "which", lambda name: f"/usr/bin/{name}")
+    monkeypatch.setattr(lammps_check, "_open_mpi", lambda mpirun: True)
     monkeypatch.setattr(os, "geteuid", lambda: 0)
     assert "--allow-run-as-root" in mpi_command(2, "lmp")
     monkeypatch.setattr(os, "geteuid", lambda: 1000)
     assert "--allow-run-as-root" not in mpi_command(2, "lmp")
     assert mpi_command(1, "lmp") == ["lmp"]  # serial lmp needs no mpirun and no flag
+    monkeypatch.setattr(lammps_check, "_open_mpi", lambda mpirun: False)
+    monkeypatch.setattr(os, "geteuid", lambda: 0)
+    assert mpi_command(2, "lmp") == ["/usr/bin/mpirun", "-np", "2", "lmp"]  # MPICH: no flags
+
+
+def test_installed_mpirun_is_open_mpi_as_debians_lammps_links():
+    mpirun = shutil.which("mpirun")
+    if mpirun is None:
+        pytest.fail("mpirun not found: install openmpi-bin (Debian's lammps links Open MPI)")
+    assert lammps_check._open_mpi(mpirun)
 
 
 def test_two_mpi_ranks_give_the_serial_peaks(lmp, tmp_path):

@@ -66,15 +66,27 @@ def lammps_info(exe: str) -> dict:
             "has_mpi": bool(mpi) and "STUBS" not in mpi.group(0)}
 
 
+def _open_mpi(mpirun: str) -> bool:
+    try:
+        out = subprocess.run([mpirun, "--version"], capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.SubprocessError):
+        return False
+    return "Open MPI" in out.stdout + out.stderr
+
+
 def mpi_command(ranks: int, exe: str) -> list[str]:
-    """The command line for ``ranks`` MPI ranks; Open MPI refuses root without its flag."""
+    """The command line for ``ranks`` MPI ranks; Open MPI refuses root without its flag,
+    and more ranks than cores without --oversubscribe."""
     if ranks == 1:
         return [exe]
     mpirun = shutil.which("mpirun")
     if mpirun is None:
         raise LammpsMissing(f"{ranks} ranks need mpirun: install openmpi-bin")
-    root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-    return [mpirun, *root, "--oversubscribe", "-np", str(ranks), exe]
+    flags = []
+    if _open_mpi(mpirun):
+        flags += ["--allow-run-as-root"] if os.geteuid() == 0 else []
+        flags += ["--oversubscribe"] if ranks > (os.cpu_count() or 1) else []
+    return [mpirun, *flags, "-np", str(ranks), exe]
 
 
 def _read(path: str) -> str:
