@@ -7,9 +7,10 @@ import math
 from granaudit.output import emit_json, emit_table
 from granaudit.sweep import progress_bar
 from verification.cache import Cache
+from verification.exponents import depth_scene
 from verification.formula import parse_formula
 from verification.observables import READINGS
-from verification.sweep import sweep
+from verification.sweep import sweep_scenes
 
 BUDGET_Z = 3.0  # |z| beyond 3 at any p fails: ~5% family-wise for ~20 Gaussian points
 
@@ -26,7 +27,6 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from granaudit.ranges import p_range
-    from numerics.scene import Scene
     from theory.exponents import lambdify_exponent
 
     if args.observable not in READINGS:
@@ -34,13 +34,11 @@ def run(args) -> int:
                          f"got {args.observable!r}")
     expr = parse_formula(args.formula)
     candidate = lambdify_exponent(expr)
-    ps = p_range(args.p)
-    for p in ps:
-        Scene(p=p, v_i=args.vi, N=args.N)
+    scenes = [depth_scene(p, args.vi, args.N) for p in p_range(args.p)]
     bar, tick = progress_bar("simulating")
     with bar:
-        results = sweep(ps, (args.vi,), args.N, cache=None if args.no_cache
-                        else Cache(args.cache_dir), progress=tick)
+        results = sweep_scenes(scenes, cache=None if args.no_cache else Cache(args.cache_dir),
+                               progress=tick)
     rows = []
     for r in results:
         o, p = r["observables"][args.observable], r["scene"]["p"]

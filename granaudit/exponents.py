@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from granaudit.output import emit_json, emit_table
-from verification.exponents import INTEGRATOR, measure_exponents
+from verification.exponents import INTEGRATOR, depth_scene, measure_exponents
 
 
 def add_arguments(parser) -> None:
@@ -43,12 +43,8 @@ def verdict_style(row) -> str | None:
 
 
 def run(args) -> int:
-    from numerics.scene import Scene
-
     integrator = args.integrator or ("auto" if args.accuracy is not None else INTEGRATOR)
-    Scene(p=args.p, v_i=args.vi, N=args.N, integrator=integrator,
-          accuracy=args.accuracy)  # validates
-    doc = measure_exponents(args.p, args.vi, args.N, integrator, accuracy=args.accuracy)
+    doc = measure_exponents(depth_scene(args.p, args.vi, args.N, integrator, args.accuracy))
     if args.json:
         emit_json(doc)
         return no_signal(doc)

@@ -6,7 +6,8 @@ from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.ranges import p_range, value_list
 from verification.cache import Cache
-from verification.sweep import DEFAULT_P, DEFAULT_VI, regime_summary, sweep
+from verification.exponents import depth_scene
+from verification.sweep import DEFAULT_P, DEFAULT_VI, regime_summary, sweep_scenes
 
 
 def add_arguments(parser) -> None:
@@ -21,16 +22,13 @@ def add_arguments(parser) -> None:
     parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
 
 
-def validated_grid(args) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    from numerics.scene import Scene
-
+def validated_grid(args) -> list:
+    """The depth-fit scenes of the grid, v_i outer (each Scene validates itself)."""
     ps, vis = p_range(args.p), value_list(args.vi, "--vi")
-    for p in ps:
-        for v in vis:
-            Scene(p=p, v_i=v, N=args.N)
+    scenes = [depth_scene(p, v, args.N) for v in vis for p in ps]
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
-    return ps, vis
+    return scenes
 
 
 def progress_bar(label: str):
@@ -47,13 +45,13 @@ def progress_bar(label: str):
 def run(args) -> int:
     from concurrent.futures import ProcessPoolExecutor
 
-    ps, vis = validated_grid(args)
+    scenes = validated_grid(args)
     cache = None if args.no_cache else Cache(args.cache_dir)
     executor = ProcessPoolExecutor(args.workers) if args.workers else None
     bar, tick = progress_bar("sweep")
     try:
         with bar:
-            results = sweep(ps, vis, args.N, executor=executor, cache=cache, progress=tick)
+            results = sweep_scenes(scenes, executor=executor, cache=cache, progress=tick)
     finally:
         if executor:
             executor.shutdown(cancel_futures=True)

@@ -10,12 +10,13 @@ audit), and the fastest mode is omega_max = 2 sqrt(mu_max/m).
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
 from numerics.chain import ContactLaw, contact_stiffness, relative_potential
-from numerics.integrators import INTEGRATORS
+from numerics.integrators import INTEGRATORS, Integrator
+from numerics.purpose import RUN, DepthFit, Purpose, WorkPrecisionPoint
 from numerics.scene import Scene
 
 PASS_FACTOR = 0.2  # the leading peak reaches grain n by ~1.01 t_front(n) (measured, p = 1..6)
@@ -23,12 +24,12 @@ SAMPLES_PER_FAST_PERIOD = 25  # recording resolution, per period 2 pi/omega_max
 RECORD_PER_DECADE = 16  # default recorded grains: geometric in depth
 ENERGY_EVERY = 8  # energy every 8th sample: ~3 checks per fastest period, ~3% of the cost
 SNAPSHOTS = 5  # default snapshots, evenly spaced up to the deepest front time
-DOP853_RTOL = 1e-12
 
 
 @dataclass(frozen=True)
 class Plan:
-    """What will be integrated: step, end time, samples, recorded grains, window."""
+    """What will be integrated: step, end time, samples, recorded grains, window, and the
+    scene and contact law it was made for (built once, handed to the kernels)."""
 
     integrator: str
     dt: float
@@ -38,12 +39,16 @@ class Plan:
     energy_every: int  # energy at every energy_every-th recorded row
     t_end: float
     record: tuple[int, ...]  # grain numbers 1..N
-    snapshot_rows: tuple[int, ...]
+    snapshots: tuple[float, ...]  # the snapshot times asked or chosen
+    snapshot_rows: tuple[int, ...]  # ... and the recorded rows nearest them
     window: bool
     omega_max: float
     t_front_deepest: float
     rtol: float | None
+    purpose: str
     reasons: tuple[str, ...]
+    scene: Scene = field(repr=False, compare=False)
+    law: ContactLaw = field(repr=False, compare=False)
 
     @property
     def sample_dt(self) -> float:
@@ -54,7 +59,7 @@ class Plan:
         return self.sample_dt * self.energy_every
 
     def to_dict(self) -> dict:
-        d = asdict(self)
+        d = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("scene", "law")}
         d["sample_dt"] = self.sample_dt
         d["energy_dt"] = self.energy_dt
         return d
@@ -107,58 +112,115 @@ def frontier_choice(scene: Scene):
     return choose(scene.accuracy, None if scene.integrator == "auto" else scene.integrator)
 
 
-def make_plan(scene: Scene) -> Plan:
-    """Choose dt, end time, sampling, recorded grains and window for ``scene``."""
+def sampling(dt: float, w_max: float, t_end: float) -> tuple[int, int]:
+    """(steps per sample, samples) for step ``dt`` up to ``t_end``: SAMPLES_PER_FAST_PERIOD
+    samples per fastest period, the last sample at or just past t_end."""
+    every = max(1, int(round(2 * math.pi / w_max / SAMPLES_PER_FAST_PERIOD / dt)))
+    return every, max(1, int(math.ceil(t_end / (dt * every) - 1e-9)))
+
+
+def commensurate_step(dt: float, w_max: float, t_end: float, K: int) -> float:
+    """The largest step <= dt that ends at t_end after a multiple of K samples."""
+    for _ in range(8):
+        every, samples = sampling(dt, w_max, t_end)
+        if samples % K == 0:
+            return t_end / (samples * every)
+        dt = t_end / (K * math.ceil(samples / K) * every)
+    raise ValueError(f"no step commensurate with {K} common intervals near dt = {dt:g}")
+
+
+def choose_record(scene: Scene, purpose: Purpose) -> tuple[int, ...]:
+    """The scene's grains, else geometric in depth (down to ``deepest`` N for a depth fit)."""
+    if scene.record is not None:
+        return scene.record
+    if isinstance(purpose, DepthFit):
+        return tuple(n for n in default_record(scene.N) if n <= purpose.deepest * scene.N)
+    return default_record(scene.N)
+
+
+def choose_snapshots(scene: Scene, purpose: Purpose, t_end: float) -> tuple[float, ...]:
+    """The scene's times, else geometric between the front's arrivals (depth fit), else
+    SNAPSHOTS evenly spaced up to the front's arrival at the wall (or t_end)."""
+    if scene.snapshots is not None:
+        return scene.snapshots
+    if isinstance(purpose, DepthFit):
+        t0 = front_time(scene, max(2.0, scene.N * purpose.shallowest))
+        t1 = front_time(scene, purpose.deepest * scene.N)
+        return tuple(float(t) for t in np.geomspace(t0, t1, purpose.snapshots))
+    last = min(front_time(scene, scene.N), t_end)
+    return tuple(last * k / SNAPSHOTS for k in range(1, SNAPSHOTS + 1))
+
+
+def choose_step(scene: Scene, purpose: Purpose, scheme: Integrator, choice, w_max: float,
+                t_end: float) -> tuple[float, list[str]]:
+    """dt and why: as asked, the frontier's, the purpose's registered step, or the
+    work-precision knob shrunk onto the common grid."""
+    if scene.dt is not None:
+        return scene.dt, [f"dt = {scene.dt:g} as asked"]
+    if choice is not None and choice.knob == "dt_omega":
+        return choice.value / w_max, [f"dt = {choice.value:.4g}/omega_max, omega_max = "
+                                      f"{w_max:.4g} (from the frontier)"]
+    if isinstance(purpose, WorkPrecisionPoint) and scheme.family != "dop853":
+        dt = commensurate_step(purpose.knob / w_max, w_max, t_end, purpose.K)
+        return dt, [f"dt = {dt:g}: dt omega_max = {purpose.knob:g} shrunk onto "
+                    f"{purpose.K} common intervals ({purpose.name})"]
+    which = purpose.name if choice is None and purpose.name in scheme.steps else "run"
+    factor = scheme.steps[which]
+    label = "default" if which == "run" else f"{which!r} step"
+    return factor / w_max, [f"dt = {factor:g}/omega_max, omega_max = 2 sqrt(mu_max/m) = "
+                            f"{w_max:.4g} ({scheme.name} {label})"]
+
+
+def choose_rtol(scene: Scene, purpose: Purpose, scheme: Integrator, choice) -> float | None:
+    """dop853's adaptive tolerance (None: fixed steps, or not dop853)."""
+    if scheme.family != "dop853" or scene.dt is not None:
+        return None
+    if choice is not None and choice.knob == "rtol":
+        return choice.value
+    return purpose.knob if isinstance(purpose, WorkPrecisionPoint) else scheme.rtol
+
+
+def make_plan(scene: Scene, purpose: Purpose = RUN) -> Plan:
+    """Choose dt, end time, sampling, recorded grains and window for ``scene`` used for
+    ``purpose`` (numerics/purpose.py); what the scene gives explicitly wins."""
     law = ContactLaw.of(scene)
     choice = frontier_choice(scene)
     scheme = INTEGRATORS[choice.method if choice else scene.integrator]
-    record = scene.record or default_record(scene.N)
+    record = choose_record(scene, purpose)
     w_max = omega_max(scene, law)
     reasons = [choice.reason] if choice else []
-    if scene.dt is not None:
-        dt = scene.dt
-        reasons.append(f"dt = {dt:g} as asked")
-    elif choice is not None and choice.knob == "dt_omega":
-        dt = choice.value / w_max
-        reasons.append(f"dt = {choice.value:.4g}/omega_max, omega_max = {w_max:.4g} "
-                       "(from the frontier)")
-    else:
-        dt = scheme.dt_factor / w_max
-        reasons.append(f"dt = {scheme.dt_factor:g}/omega_max, omega_max = 2 sqrt(mu_max/m) = "
-                       f"{w_max:.4g} ({scheme.name} default)")
+    if purpose.name != RUN.name:
+        reasons.append(f"purpose: {purpose.name}")
+    t_front = front_time(scene, record[-1])
+    if isinstance(purpose, WorkPrecisionPoint) and scene.t_end is None:
+        raise ValueError("a work-precision point needs the scene's t_end (its common grid)")
+    t_end = scene.t_end if scene.t_end is not None else (1 + PASS_FACTOR) * t_front
+    dt, why = choose_step(scene, purpose, scheme, choice, w_max, t_end)
+    reasons += why
     if scene.dt is not None and dt * w_max >= 2.0 and scheme.family != "dop853":
         reasons.append(f"warning: dt omega_max = {dt * w_max:.3g} >= 2, beyond the linear "
                        "stability limit of explicit schemes")
-    t_front = front_time(scene, record[-1])
     if scene.t_end is not None:
-        t_end = scene.t_end
         reasons.append(f"t_end = {t_end:g} as asked")
     else:
-        t_end = (1 + PASS_FACTOR) * t_front
         reasons.append(f"t_end = {1 + PASS_FACTOR:g} t_front(grain {record[-1]}) = {t_end:.4g}: "
                        "the leading pulse has passed the deepest recorded grain")
-    every = max(1, int(round(2 * math.pi / w_max / SAMPLES_PER_FAST_PERIOD / dt)))
-    samples = max(1, int(math.ceil(t_end / (dt * every) - 1e-9)))
+    every, samples = sampling(dt, w_max, t_end)
     steps = samples * every
     if scene.t_end is not None:  # end exactly at the asked time: shrink dt by < 1 sample
         dt = t_end / steps
         reasons.append(f"dt adjusted to {dt:.6g} so that {steps} steps end at t_end exactly")
     reasons.append(f"{steps} steps, a sample every {every} steps "
                    f"({SAMPLES_PER_FAST_PERIOD} per fastest period)")
-    snaps = scene.snapshots
-    if snaps is None:
-        front_n = front_time(scene, scene.N)
-        snaps = tuple(min(front_n, t_end) * k / SNAPSHOTS for k in range(1, SNAPSHOTS + 1))
+    snaps = choose_snapshots(scene, purpose, t_end)
     rows = tuple(sorted({min(samples, int(round(t / (dt * every)))) for t in snaps}))
     window = scene.window and scheme.family != "dop853"
     reasons.append("active window: only grains the front has reached are integrated"
                    if window else "all grains integrated at every step")
     return Plan(
         integrator=scheme.name, dt=dt, steps=steps, sample_every=every, samples=samples,
-        energy_every=ENERGY_EVERY,
-        t_end=steps * dt, record=tuple(record), snapshot_rows=rows, window=window,
-        omega_max=w_max, t_front_deepest=t_front,
-        rtol=((choice.value if choice and choice.knob == "rtol" else DOP853_RTOL)
-              if scheme.family == "dop853" and scene.dt is None else None),
-        reasons=tuple(reasons),
+        energy_every=ENERGY_EVERY, t_end=steps * dt, record=tuple(record), snapshots=snaps,
+        snapshot_rows=rows, window=window, omega_max=w_max, t_front_deepest=t_front,
+        rtol=choose_rtol(scene, purpose, scheme, choice), purpose=purpose.name,
+        reasons=tuple(reasons), scene=scene, law=law,
     )

@@ -182,9 +182,8 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
 def _warm_up() -> None:
     """Load or compile every kernel on a 2-grain chain (once), so wall_s times the run alone."""
     for name in ("verlet", "gear"):
-        tiny = Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=())
-        _compiled(INTEGRATORS[name], make_plan(tiny), ContactLaw.of(tiny), 0.0,
-                  _buffers(make_plan(tiny)), None)
+        plan = make_plan(Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=()))
+        _compiled(INTEGRATORS[name], plan, plan.law, 0.0, _buffers(plan), None)
 
 
 def _buffers(plan: Plan) -> dict:
@@ -193,17 +192,18 @@ def _buffers(plan: Plan) -> dict:
                 energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
 
 
-def simulate(scene: Scene, progress: Progress | None = None) -> Trajectory:
-    """Integrate [HJK eq. 1] for ``scene`` by its plan; the result is bit-reproducible.
+def simulate(planned: Scene | Plan, progress: Progress | None = None) -> Trajectory:
+    """Integrate [HJK eq. 1] by a plan (a Scene is planned as a plain run); the result is
+    bit-reproducible.
 
     Refuses (ValueError) a run beyond this machine's limits before it starts
     (numerics/budget.py); raises NumericalFailure when the integration fails.
     """
-    budget.check_size(scene)
-    plan = make_plan(scene)
+    budget.check_size(planned if isinstance(planned, Scene) else planned.scene)
+    plan = make_plan(planned) if isinstance(planned, Scene) else planned
+    scene, law = plan.scene, plan.law
     budget.check(scene, plan)
     _warm_up()
-    law = ContactLaw.of(scene)
     scheme = INTEGRATORS[plan.integrator]
     out = _buffers(plan)
     rows = plan.samples + 1

@@ -7,13 +7,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from verification.exponents import compare, measure_exponents, verdict
+from verification.exponents import compare, depth_scene, measure_exponents, verdict
 from verification.observables import READINGS
 
 
 @pytest.fixture(scope="module")
 def small():
-    return measure_exponents(1.5, 0.1, N=400)
+    return measure_exponents(depth_scene(1.5, 0.1, N=400))
 
 
 def test_document_has_the_contract_fields(small):
@@ -45,13 +45,13 @@ def test_leading_peaks_decay_and_pulse_widens(small):
 def test_theory_holds_where_the_harness_finds_it(p):
     """Paper: "a very nice fit ... up to p = 2".  Measured (granaudit sweep, weak impulse):
     all four laws within |z| < 3 for 1 <= p <= 1.75; beyond, A_max and v_max leave."""
-    doc = measure_exponents(p, 1e-3, N=2000)
+    doc = measure_exponents(depth_scene(p, 1e-3, N=2000))
     for name, o in doc["observables"].items():
         assert abs(o["z"]) < 3.0, (p, name, o["exponent"], o["theory"], o["z"])
 
 
 def test_exponents_are_bit_reproducible():
-    a, b = measure_exponents(2.0, 0.1, N=300), measure_exponents(2.0, 0.1, N=300)
+    a, b = (measure_exponents(depth_scene(2.0, 0.1, N=300)) for _ in range(2))
     for name in READINGS:
         ka, kb = a["observables"][name]["exponent"], b["observables"][name]["exponent"]
         assert np.array_equal(ka, kb)

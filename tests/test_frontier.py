@@ -10,8 +10,9 @@ import pytest
 from numerics.frontier import choose, load, step_for
 from numerics.plan import make_plan
 from numerics.scene import Scene
+from verification.accuracy_check import check_accuracy
 from verification.frontier import accuracy_at, defaults, table
-from verification.precision import SCENES, check_accuracy
+from verification.integrator_study import SCENES
 
 
 def synthetic(methods: dict) -> dict:

@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from theory.exponents import SETS
-from verification.exponents import measure_exponents
+from verification.exponents import depth_scene, measure_exponents
 
 GOLDEN = json.loads((pathlib.Path(__file__).parent / "golden" / "exponents.json").read_text())
 
@@ -33,7 +33,7 @@ def test_theory_formulas_are_unchanged(which):
 @pytest.mark.parametrize("row", [r for r in GOLDEN["grid"] if r["p"] in (1.5, 4.5)],
                          ids=lambda r: f"p={r['p']}")
 def test_resimulated_exponents_stay_inside_their_error_bars(row):
-    doc = measure_exponents(row["p"], row["v_i"], row["N"])
+    doc = measure_exponents(depth_scene(row["p"], row["v_i"], row["N"]))
     for name, pinned in row["observables"].items():
         now = doc["observables"][name]["exponent"]
         bar = math.hypot(pinned["stat_err"], pinned["sys_err"])

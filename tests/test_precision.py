@@ -13,16 +13,11 @@ import numpy as np
 import pytest
 
 from granaudit.cli import main
-from numerics.plan import make_plan
-from verification.precision import (
-    SCENES,
-    Reference,
-    commensurate_dt,
-    common_grid,
-    errors,
-    run_point,
-    wall_at,
-)
+from numerics.plan import commensurate_step, make_plan
+from verification.common_grid import common_grid, run_point
+from verification.integrator_study import SCENES
+from verification.speedup import wall_at
+from verification.trajectory_error import Reference, errors
 
 
 @pytest.fixture(scope="module")
@@ -89,8 +84,8 @@ def test_bad_input_exits_2(tmp_path):
 def test_commensurate_steps_put_every_run_on_the_common_grid():
     grid = common_grid(SCENES[1], N=50)
     for knob in (1.3, 0.6, 0.11, 0.021):
-        dt = commensurate_dt(dataclasses.replace(grid.scene, integrator="verlet"),
-                             knob / grid.omega_max, grid.K)
+        dt = commensurate_step(knob / grid.omega_max, grid.omega_max, grid.scene.t_end,
+                               grid.K)
         plan = make_plan(dataclasses.replace(grid.scene, dt=dt))
         assert plan.samples % grid.K == 0 and dt <= knob / grid.omega_max * (1 + 1e-12)
 

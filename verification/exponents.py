@@ -19,42 +19,40 @@ import time
 
 import numpy as np
 
-from numerics.plan import default_record, front_time, make_plan
+from numerics.plan import Plan, front_time, make_plan
+from numerics.purpose import DEPTH_FIT
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
 from verification.fits import FitError, fit_power_law
 from verification.observables import READINGS, measure
 
 FIT_RANGE = (1 / 100, 1 / 2)  # of N: past the top's transient, well before the wall
-RANGE_VARIANTS = ((1 / 200, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))
+RANGE_VARIANTS = ((DEPTH_FIT.shallowest, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))
 DT_FACTOR = 2.0
 N_FACTOR = 2
-SNAPSHOTS = 48  # velocity snapshots for N_lead, geometric in time
-DEEPEST = 0.8  # record grains down to 0.8 N: past every fit range, short of the wall
-INTEGRATOR = "pefrl"  # 4th order symplectic, the cheapest at this accuracy here
-# dt omega_max = 0.6 for pefrl: trajectory error <= 2e-8 (p = 1.5, 6), <= 3e-4 where
-# contacts open at p = 1 (against dt omega_max = 0.15, measured); dt is a sys variation
-DT_OMEGA = {"pefrl": 0.6}
+INTEGRATOR = DEPTH_FIT.integrator
 Z_AGREE, Z_TENSION = 2.0, 4.0  # |z| below: agrees; below Z_TENSION: tension; else disagrees
 
 
-def harness_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
-                  dt: float | None = None, accuracy: float | None = None) -> Scene:
-    """The baseline scene: grains recorded geometrically down to DEEPEST N, snapshots."""
-    probe = Scene(p=p, v_i=v_i, N=N, integrator=integrator, dt=dt, accuracy=accuracy)
-    if dt is None and accuracy is None and integrator in DT_OMEGA:
-        dt = DT_OMEGA[integrator] / make_plan(probe).omega_max
-    t0 = front_time(probe, max(2.0, N * RANGE_VARIANTS[0][0]))
-    snaps = tuple(float(t) for t in np.geomspace(t0, front_time(probe, DEEPEST * N), SNAPSHOTS))
-    record = tuple(n for n in default_record(N) if n <= DEEPEST * N)
-    return dataclasses.replace(probe, record=record, snapshots=snaps, dt=dt)
+def depth_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
+                accuracy: float | None = None) -> Scene:
+    """The scene of a depth fit at (p, v_i, N); recording and step are the plan's."""
+    return Scene(p=p, v_i=v_i, N=N, integrator=integrator, accuracy=accuracy)
 
 
-def variant_scenes(base: Scene, dt: float, t_end: float) -> dict[str, Scene]:
-    """The runs the systematic error needs, beyond the baseline."""
+def harness_scene(p: float, v_i: float, N: int = 2000) -> Plan:
+    """The baseline run of a depth fit, planned (kept for verification/bundle.py)."""
+    return make_plan(depth_scene(p, v_i, N), DEPTH_FIT)
+
+
+def variant_scenes(plan: Plan) -> dict[str, Scene]:
+    """The runs the systematic error needs beyond the baseline ``plan``: dt x DT_FACTOR,
+    and N x N_FACTOR with the same grains, snapshots, dt and end time (the wall's effect)."""
+    same = dict(record=plan.record, snapshots=plan.snapshots, t_end=plan.t_end)
+    base = plan.scene
     return {
-        "dt": dataclasses.replace(base, dt=DT_FACTOR * dt, t_end=t_end),
-        "N": dataclasses.replace(base, N=N_FACTOR * base.N, dt=dt, t_end=t_end),
+        "dt": dataclasses.replace(base, dt=DT_FACTOR * plan.dt, **same),
+        "N": dataclasses.replace(base, N=N_FACTOR * base.N, dt=plan.dt, **same),
     }
 
 
@@ -139,27 +137,26 @@ def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
     return out
 
 
-def measure_exponents(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATOR,
-                      dt: float | None = None, theory: dict | None = None,
-                      accuracy: float | None = None) -> dict:
-    """Run the baseline and variant scenes and fit; the `granaudit exponents` document.
+def measure_exponents(scene: Scene, theory: dict | None = None) -> dict:
+    """Plan ``scene`` as a depth fit, run it and its variants, and fit; the
+    `granaudit exponents` document.
 
-    ``theory=False`` leaves out the comparison (the sweep adds it in the parent).
-    ``accuracy``: the plan picks the step (and with integrator "auto" the integrator) from
-    the frontier (numerics/frontier.py); the variants keep that integrator.
+    ``theory=False`` leaves out the comparison (the sweep adds it in the parent).  With
+    ``scene.accuracy`` the plan picks the step (and with integrator "auto" the integrator)
+    from the frontier (numerics/frontier.py); the variants keep that integrator.
     """
     start = time.perf_counter()
-    base = harness_scene(p, v_i, N, integrator, dt, accuracy)
-    runs = {"base": simulate(base)}
-    plan = runs["base"].plan
-    for key, scene in variant_scenes(base, plan.dt, plan.t_end).items():
-        runs[key] = simulate(scene)
+    plan = make_plan(scene, DEPTH_FIT)
+    runs = {"base": simulate(plan)}
+    for key, variant in variant_scenes(plan).items():
+        runs[key] = simulate(make_plan(variant, DEPTH_FIT))
+    N = scene.N
     result = fitted(runs, N)
     if theory is not False:
-        result = compare(result, theory or theory_exponents(p))
+        result = compare(result, theory or theory_exponents(scene.p))
     return {
-        "scene": dict(p=p, v_i=v_i, N=N, integrator=plan.integrator, dt=plan.dt,
-                      t_end=plan.t_end, eta=base.eta, accuracy=accuracy),
+        "scene": dict(p=scene.p, v_i=scene.v_i, N=N, integrator=plan.integrator, dt=plan.dt,
+                      t_end=plan.t_end, eta=scene.eta, accuracy=scene.accuracy),
         "fit_range": [FIT_RANGE[0] * N, FIT_RANGE[1] * N],
         "observables": result,
         "energy_drift_rel": runs["base"].energy_drift_rel,

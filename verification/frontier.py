@@ -1,6 +1,6 @@
 """Defaults from the work-precision frontier: the table numerics/frontier.py reads.
 
-From the integrator studies (verification/precision.py): per integrator and ladder step,
+From the integrator studies (verification/integrator_study.py): per integrator and ladder step,
 the worst err_traj over the studied scenes and the cost on the paper's scene; then, for
 a few accuracies, the cheapest (integrator, step) meeting each, and the accuracy every
 registered default step (numerics/integrators.py dt_factor) reaches.
@@ -15,6 +15,7 @@ import pathlib
 
 from numerics.frontier import PATH, choose
 from numerics.integrators import INTEGRATORS
+from numerics.purpose import DEPTH_FIT
 from verification.cache import write_atomic
 
 ACCURACIES = (1e-3, 1e-4, 1e-5, 1e-6)  # the defaults reported: loose to tight
@@ -42,7 +43,7 @@ def table(studies: list[dict], command: str) -> dict:
         methods[name] = dict(knob=rows[0]["knob"], points=points)
     return dict(made_by=command, date=datetime.date.today().isoformat(),
                 note="worst err_traj over the studied scenes per step; wall time and force "
-                     f"evaluations on the {COST_SCENE!r} scene (verification/precision.py)",
+                     f"evaluations on the {COST_SCENE!r} scene (verification/integrator_study.py)",
                 scenes=sorted({r["scene"] for r in studies}), methods=methods)
 
 
@@ -67,17 +68,17 @@ def defaults(tab: dict) -> dict:
                                      predicted_wall_s=c.predicted_wall_s)
         except ValueError as exc:
             picks[f"{acc:g}"] = dict(method=None, reason=str(exc))
-    from verification.exponents import DT_OMEGA
-
     registered = {}
     for name, entry in tab["methods"].items():
         if entry["knob"] == "dt_omega":
             dt_factor = INTEGRATORS[name].dt_factor
             registered[name] = dict(dt_omega=dt_factor,
                                     err_traj=accuracy_at(entry["points"], dt_factor))
-    for name, dt_omega in DT_OMEGA.items():  # the exponent harness's own steps
-        registered[f"{name} (exponents harness)"] = dict(
-            dt_omega=dt_omega, err_traj=accuracy_at(tab["methods"][name]["points"], dt_omega))
+    for name, scheme in INTEGRATORS.items():  # the exponent harness's own steps
+        if DEPTH_FIT.name in scheme.steps and name in tab["methods"]:
+            dt_omega = scheme.steps[DEPTH_FIT.name]
+            registered[f"{name} (exponents harness)"] = dict(
+                dt_omega=dt_omega, err_traj=accuracy_at(tab["methods"][name]["points"], dt_omega))
     return dict(by_accuracy=picks, registered_steps=registered,
                 accuracy_default="none: without --accuracy each integrator runs at its "
                                  "registered step (numerics/integrators.py dt_factor)")

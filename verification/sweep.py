@@ -17,8 +17,9 @@ from concurrent.futures import (
     wait,
 )
 
+from numerics.scene import Scene
 from verification.cache import Cache
-from verification.exponents import compare, measure_exponents, theory_exponents
+from verification.exponents import compare, depth_scene, measure_exponents, theory_exponents
 
 DEFAULT_P = tuple(1.0 + 5.0 * k / 20 for k in range(21))  # 1 to 6, 21 values
 DEFAULT_VI = (1e-3, 1e-2, 1e-1, 1.0)
@@ -26,9 +27,9 @@ JOB = "exponents"
 POLL_S = 0.2  # the main thread wakes this often, so Ctrl-C and SIGTERM act at once
 
 
-def exponents_job(p: float, v_i: float, N: int) -> dict:
+def exponents_job(scene: Scene) -> dict:
     """One grid point, measured only (a top-level function: any executor can pickle it)."""
-    return measure_exponents(p, v_i, N, theory=False)
+    return measure_exponents(scene, theory=False)
 
 
 def with_theory(result: dict, theory: dict) -> dict:
@@ -39,31 +40,42 @@ def with_theory(result: dict, theory: dict) -> dict:
 def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
           executor: Executor | None = None, cache: Cache | None = None,
           progress: Callable[[int, int], None] | None = None) -> list[dict]:
-    """measure_exponents for every (p, v_i), v_i outer; cached entries are reused.
+    """sweep_scenes over the depth-fit scenes of every (p, v_i), v_i outer."""
+    scenes = [depth_scene(float(p), float(v), N) for v in vis for p in ps]
+    return sweep_scenes(scenes, executor, cache, progress)
+
+
+def sweep_scenes(scenes: Sequence[Scene], executor: Executor | None = None,
+                 cache: Cache | None = None,
+                 progress: Callable[[int, int], None] | None = None) -> list[dict]:
+    """measure_exponents for every scene, in order; cached entries are reused.
 
     Workers measure; the comparison with theory is made here, so the cache holds only
-    measurements and theory's derivation runs once, while the workers simulate.
+    measurements and theory's derivation runs once, while the workers simulate.  The
+    cache key is (p, v_i, N): scenes of a sweep differ in nothing else.
     """
-    grid = [(float(p), float(v)) for v in vis for p in ps]
-    results: list[dict | None] = [None] * len(grid)
+    keys = [dict(p=float(s.p), v_i=float(s.v_i), N=s.N) for s in scenes]
+    for s, k in zip(scenes, keys, strict=True):
+        if s != depth_scene(**k):
+            raise ValueError(f"a sweep runs the harness's depth-fit scenes only, got {s}")
+    results: list[dict | None] = [None] * len(scenes)
     pending = []
-    for i, (p, v) in enumerate(grid):
-        hit = cache.get(JOB, p=p, v_i=v, N=N) if cache else None
+    for i, key in enumerate(keys):
+        hit = cache.get(JOB, **key) if cache else None
         if hit is None:
             pending.append(i)
         else:
             results[i] = hit
-    done = len(grid) - len(pending)
+    done = len(scenes) - len(pending)
     if progress:
-        progress(done, len(grid))
+        progress(done, len(scenes))
     own = executor is None and pending
     if own:
         executor = ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1))
     side = ThreadPoolExecutor(1)  # theory's derivation, while the workers simulate
-    theory_future = side.submit(lambda: {p: theory_exponents(p) for p, _ in grid})
+    theory_future = side.submit(lambda: {k["p"]: theory_exponents(k["p"]) for k in keys})
     try:
-        futures = {executor.submit(exponents_job, grid[i][0], grid[i][1], N): i
-                   for i in pending}
+        futures = {executor.submit(exponents_job, scenes[i]): i for i in pending}
         waiting = set(futures)
         while waiting:
             finished, waiting = wait(waiting, timeout=POLL_S, return_when=FIRST_COMPLETED)
@@ -71,17 +83,17 @@ def sweep(ps: Sequence[float], vis: Sequence[float], N: int = 2000,
                 i = futures[future]
                 result = future.result()
                 if cache:
-                    cache.put(JOB, result, p=grid[i][0], v_i=grid[i][1], N=N)
+                    cache.put(JOB, result, **keys[i])
                 results[i] = result
                 done += 1
                 if progress:
-                    progress(done, len(grid))
+                    progress(done, len(scenes))
         theory = theory_future.result()
     finally:
         side.shutdown(wait=False, cancel_futures=True)
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
-    return [with_theory(r, theory[p]) for r, (p, _) in zip(results, grid, strict=True)]
+    return [with_theory(r, theory[k["p"]]) for r, k in zip(results, keys, strict=True)]
 
 
 def regime_map(results: list[dict]) -> dict:

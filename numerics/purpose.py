@@ -1,0 +1,54 @@
+"""What a run is for: the named purposes the plan understands (numerics/plan.py).
+
+A Scene says what is asked; a purpose says what the run will be used for, and so how the
+plan fills in what the scene leaves open (recorded grains, snapshots, the step).  Whatever
+the scene gives explicitly wins.  The steps themselves live in the integrator registry
+(numerics/integrators.py ``steps``, keyed by the purpose's name).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Run:
+    """A plain run: the scene as asked, the integrator's registered step."""
+
+    name: str = "run"
+
+
+@dataclass(frozen=True)
+class DepthFit:
+    """Leading-pulse observables against depth, fitted over h in [shallowest N, N/2].
+
+    Records grains geometrically down to ``deepest`` N (past every fit range, short of the
+    wall), takes ``snapshots`` velocity snapshots geometric in time between the front's
+    arrival at ``shallowest`` N (at least grain 2) and at ``deepest`` N, and steps at the
+    integrator's "depth fit" step where it has one.
+    """
+
+    name: str = "depth fit"
+    shallowest: float = 1 / 200  # of N: the shallowest fit range (verification/exponents)
+    deepest: float = 0.8
+    snapshots: int = 48
+    integrator: str = "pefrl"  # 4th order symplectic, the cheapest at this accuracy here
+
+
+@dataclass(frozen=True)
+class WorkPrecisionPoint:
+    """One point of a work-precision study: ``knob`` (dt omega_max, or dop853's rtol) on a
+    common grid of ``K`` equal intervals up to the scene's t_end.
+
+    A fixed step is shrunk to the largest one whose sample count is a multiple of K, so
+    every run of a study is sampled at the same times as its reference.
+    """
+
+    knob: float
+    K: int
+    name: str = "work-precision point"
+
+
+RUN = Run()
+DEPTH_FIT = DepthFit()
+Purpose = Run | DepthFit | WorkPrecisionPoint
