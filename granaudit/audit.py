@@ -22,14 +22,13 @@ def run(args) -> int:
 
     audit = run_audit()
     if args.numerics:
-        from granaudit.sweep import progress_bar
+        from granaudit.progress import ProgressBar
         from verification.cache import Cache
         from verification.verdicts import numeric_results
 
-        bar, tick = progress_bar("simulating the needs-numerics claims")
-        with bar:
+        with ProgressBar() as bar:
             results = numeric_results(audit.to_json()["claims"], cache=Cache(args.cache_dir),
-                                      progress=tick)
+                                      progress=bar.stage("simulating the needs-numerics claims"))
         audit = run_audit(results)
     if args.json:
         emit_json(audit.to_json())

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from granaudit.output import emit_json, emit_table
-from granaudit.sweep import progress_bar
+from granaudit.progress import ProgressBar
 from verification.cache import Cache
 from verification.exponents import depth_scene
 from verification.formula import parse_formula
@@ -35,10 +35,9 @@ def run(args) -> int:
     expr = parse_formula(args.formula)
     candidate = lambdify_exponent(expr)
     scenes = [depth_scene(p, args.vi, args.N) for p in p_range(args.p)]
-    bar, tick = progress_bar("simulating")
-    with bar:
+    with ProgressBar() as bar:
         results = sweep_scenes(scenes, cache=None if args.no_cache else Cache(args.cache_dir),
-                               progress=tick)
+                               progress=bar.stage("simulating"))
     rows = []
     for r in results:
         o, p = r["observables"][args.observable], r["scene"]["p"]

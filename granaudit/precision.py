@@ -5,9 +5,9 @@ from __future__ import annotations
 import json
 import math
 import pathlib
-import sys
 
 from granaudit.output import emit_json, emit_table
+from granaudit.progress import ProgressBar
 from verification.cache import json_safe
 
 
@@ -38,19 +38,19 @@ def compute(args) -> dict:
         hit = cache.get("precision", **key)
         if hit is not None:
             return hit
-    doc = json_safe(precision_document(args.quick, args.repeat,
-                                    lambda s: print(f"  {s}", file=sys.stderr, flush=True)))
+    with ProgressBar() as bar:
+        doc = json_safe(precision_document(args.quick, args.repeat, bar.note))
     cache.put("precision", doc, **key)
     return doc
 
 
 def write_outputs(doc: dict, folder: str) -> list[str]:
     from report.work_precision import write_work_precision_diagrams
-    from verification.cache import write_atomic
+    from verification.atomic_file import write_text
 
     out = pathlib.Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "precision.json", json.dumps(doc, indent=1, allow_nan=False) + "\n")
+    write_text(out / "precision.json", json.dumps(doc, indent=1, allow_nan=False) + "\n")
     return [str(out / "precision.json")] + [str(p) for p in
                                             write_work_precision_diagrams(doc, out)]
 

@@ -35,22 +35,6 @@ def _validated(args) -> pathlib.Path:
     return out
 
 
-def _progress():
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
-    bar = Progress("[progress.description]{task.description}", BarColumn(),
-                   MofNCompleteColumn(), TimeElapsedColumn(), console=Console(stderr=True),
-                   transient=True)
-    tasks: dict = {}
-
-    def tick(stage: str, done: int, total: int) -> None:
-        if stage not in tasks:
-            tasks[stage] = bar.add_task(stage, total=total)
-        bar.update(tasks[stage], completed=done, total=max(total, 1))
-    return bar, tick
-
-
 def _summary(doc: dict) -> None:
     from granaudit.output import emit_table
     from theory.verdict import STYLES
@@ -67,6 +51,7 @@ def _summary(doc: dict) -> None:
 def run(args) -> int:
     out = _validated(args)
     from granaudit.output import emit_json
+    from granaudit.progress import ProgressBar
     from report.build import how_to_build
     from report.document import write_report
     from verification.bundle import collect
@@ -74,10 +59,9 @@ def run(args) -> int:
 
     start = time.perf_counter()
     cache = None if args.no_cache else Cache(args.cache_dir)
-    bar, tick = _progress()
-    with bar:
-        bundle = collect(quick=args.quick, cache=cache, progress=tick, workers=args.workers)
-        rep = write_report(bundle, out, args.title, build=not args.no_pdf, progress=tick,
+    with ProgressBar() as bar:
+        bundle = collect(quick=args.quick, cache=cache, progress=bar.tick, workers=args.workers)
+        rep = write_report(bundle, out, args.title, build=not args.no_pdf, progress=bar.tick,
                            figure_cache=cache.folder / "figures" if cache else None)
     b = rep.build
     doc = {

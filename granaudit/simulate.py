@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
-import tempfile
 
 import numpy as np
 
 from granaudit.output import emit_json, emit_table
+from granaudit.progress import ProgressBar
 from numerics.integrators import INTEGRATORS
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
+from verification.atomic_file import write_file
 from verification.observables import leading_peaks
 
 
@@ -53,20 +53,11 @@ def scene_of(args) -> Scene:
 
 
 def save_npz(path: str, traj: Trajectory) -> None:
-    """Write the series atomically: a temporary file in the same folder, then rename."""
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, suffix=".npz.tmp")
-    os.close(fd)
-    try:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, t=traj.t, grains=traj.grains, u=traj.u, v=traj.v, a=traj.a,
-                     energy=traj.energy, energy_t=traj.energy_t, snapshot_t=traj.snapshot_t,
-                     snapshot_u=traj.snapshot_u, snapshot_v=traj.snapshot_v,
-                     scene=json.dumps(dataclasses.asdict(traj.scene)))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    """Write the series atomically (verification/atomic_file.py)."""
+    write_file(path, lambda tmp: np.savez(
+        tmp, t=traj.t, grains=traj.grains, u=traj.u, v=traj.v, a=traj.a, energy=traj.energy,
+        energy_t=traj.energy_t, snapshot_t=traj.snapshot_t, snapshot_u=traj.snapshot_u,
+        snapshot_v=traj.snapshot_v, scene=json.dumps(dataclasses.asdict(traj.scene))))
 
 
 def summary(traj: Trajectory) -> dict:
@@ -85,22 +76,12 @@ def summary(traj: Trajectory) -> dict:
     }
 
 
-def _progress():
-    from rich.console import Console
-    from rich.progress import Progress
-
-    bar = Progress(console=Console(stderr=True), transient=True)
-    task = bar.add_task("integrating", total=None)
-    return bar, lambda done, total: bar.update(task, completed=done, total=total)
-
-
 def run(args) -> int:
     scene = scene_of(args)
     if args.out and not args.out.endswith(".npz"):
         raise ValueError(f"--out must name a .npz file, got {args.out!r}")
-    bar, tick = _progress()
-    with bar:
-        traj = simulate(scene, progress=tick)
+    with ProgressBar() as bar:
+        traj = simulate(scene, progress=bar.stage("integrating"))
     if args.out:
         save_npz(args.out, traj)
     doc = summary(traj)

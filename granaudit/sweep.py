@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
+from granaudit.progress import ProgressBar
 from granaudit.ranges import p_range, value_list
 from verification.cache import Cache
 from verification.exponents import depth_scene
@@ -31,27 +32,16 @@ def validated_grid(args) -> list:
     return scenes
 
 
-def progress_bar(label: str):
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
-    bar = Progress("[progress.description]{task.description}", BarColumn(),
-                   MofNCompleteColumn(), TimeElapsedColumn(), console=Console(stderr=True),
-                   transient=True)
-    task = bar.add_task(label, total=None)
-    return bar, lambda done, total: bar.update(task, completed=done, total=total)
-
-
 def run(args) -> int:
     from concurrent.futures import ProcessPoolExecutor
 
     scenes = validated_grid(args)
     cache = None if args.no_cache else Cache(args.cache_dir)
     executor = ProcessPoolExecutor(args.workers) if args.workers else None
-    bar, tick = progress_bar("sweep")
     try:
-        with bar:
-            results = sweep_scenes(scenes, executor=executor, cache=cache, progress=tick)
+        with ProgressBar() as bar:
+            results = sweep_scenes(scenes, executor=executor, cache=cache,
+                                   progress=bar.stage("sweep"))
     finally:
         if executor:
             executor.shutdown(cancel_futures=True)

@@ -74,3 +74,15 @@ def test_compiled_stepper_matches_the_numpy_reference(name):
     # identical operation order; numpy may fuse differently: allow 1e-13 after ~1e3 steps
     assert np.max(np.abs(traj.snapshot_u[-1] - u)) < 1e-13 * scale
     assert np.max(np.abs(traj.snapshot_v[-1] - v)) < 1e-13 * np.max(np.abs(v))
+
+
+@pytest.mark.parametrize("name", list(INTEGRATORS))
+def test_the_registry_holds_every_step_of_the_scheme(name):
+    """One table: the registered step, the purposes' steps, the study ladders."""
+    scheme = INTEGRATORS[name]
+    assert scheme.steps["run"] == scheme.dt_factor > 0
+    assert all(v > 0 for v in scheme.steps.values())
+    for which in ("full", "quick", "hard"):
+        ladder = scheme.ladder(which)
+        assert ladder and list(ladder) == sorted(ladder, reverse=True)  # coarse to fine
+    assert (scheme.knob == "rtol") == (scheme.family == "dop853") == (scheme.rtol is not None)

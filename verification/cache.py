@@ -1,8 +1,8 @@
 """A disk cache of computed results, keyed by the job, its arguments and the code.
 
-Entries are JSON files written atomically (a temporary file in the same folder, then
-``os.replace``), so an interrupted or concurrent writer never leaves half an entry; each
-holds a sha256 of its payload, so a corrupt entry is detected, dropped and recomputed.
+Entries are JSON files written atomically (verification/atomic_file.py), so an
+interrupted or concurrent writer never leaves half an entry; each holds a sha256 of its
+payload, so a corrupt entry is detected, dropped and recomputed.
 """
 
 from __future__ import annotations
@@ -12,10 +12,12 @@ import json
 import math
 import os
 import pathlib
-import tempfile
 from functools import lru_cache
 
 import numpy as np
+
+# write_atomic: also the name report/document.py and report/figures.py import from here
+from verification.atomic_file import write_text as write_atomic
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CODE_PACKAGES = ("theory", "numerics", "verification")
@@ -102,15 +104,3 @@ class Cache:
         write_atomic(self.path(job, **args), json.dumps(entry, sort_keys=True))
 
 
-def write_atomic(path: pathlib.Path, text: str) -> None:
-    """Write ``text`` to ``path`` so that readers see the old file or the new, never half."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)

@@ -16,7 +16,7 @@ import pathlib
 from numerics.frontier import PATH, choose
 from numerics.integrators import INTEGRATORS
 from numerics.purpose import DEPTH_FIT
-from verification.cache import write_atomic
+from verification.atomic_file import write_text
 
 ACCURACIES = (1e-3, 1e-4, 1e-5, 1e-6)  # the defaults reported: loose to tight
 COST_SCENE = "paper"
@@ -85,5 +85,5 @@ def defaults(tab: dict) -> dict:
 
 
 def write(tab: dict, path: pathlib.Path = PATH) -> pathlib.Path:
-    write_atomic(pathlib.Path(path), json.dumps(tab, indent=1, sort_keys=True) + "\n")
+    write_text(pathlib.Path(path), json.dumps(tab, indent=1, sort_keys=True) + "\n")
     return pathlib.Path(path)

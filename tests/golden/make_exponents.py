@@ -11,7 +11,8 @@ import json
 import pathlib
 
 from theory.exponents import SETS
-from verification.cache import code_version, write_atomic
+from verification.atomic_file import write_text
+from verification.cache import code_version
 from verification.sweep import sweep
 
 GRID_P = (1.0, 1.5, 2.0, 3.0, 4.5, 6.0)
@@ -33,7 +34,7 @@ def main() -> None:
                  for r in results],
     }
     path = pathlib.Path(__file__).with_name("exponents.json")
-    write_atomic(path, json.dumps(doc, indent=1) + "\n")
+    write_text(path, json.dumps(doc, indent=1) + "\n")
     print(f"wrote {path}")
 
 
