@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 
 from granaudit.output import emit_json, emit_table
 from numerics.scene import Scene
@@ -16,19 +15,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--modes", type=int, default=5, help="lowest modes to list (1..N)")
 
 
-def _validate(args) -> None:
-    if not (math.isfinite(args.p) and args.p > 0):
-        raise ValueError(f"--p must be a finite number > 0, got {args.p}")
-    if args.N < 2:
-        raise ValueError(f"--N must be an integer >= 2, got {args.N}")
+def scene_of(args) -> Scene:
+    """The chain asked for (the Scene validates p and N), with --modes checked against N."""
+    scene = Scene(p=args.p, N=args.N)
     if not 1 <= args.modes <= args.N:
         raise ValueError(f"--modes must be in 1..N={args.N}, got {args.modes}")
+    return scene
 
 
 def run(args) -> int:
-    _validate(args)
-    cmp = compare(Scene(p=args.p, N=args.N), args.modes)
-    fit = convergence(args.p, LADDER)
+    scene = scene_of(args)
+    cmp = compare(scene, args.modes)
+    fit = convergence(scene, LADDER)
     modes = [{"k": k + 1, "omega_discrete": float(cmp.discrete.omega[k]),
               "omega_continuum": float(cmp.continuum.omega[k]),
               "rel_err": float(cmp.rel_err[k]), "shape_err": float(cmp.shape_err[k]),

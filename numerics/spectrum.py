@@ -19,6 +19,7 @@ With H = N + 1/2 the lowest mode's relative error is O(N^-2); putting the wall a
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import mpmath as mp
@@ -219,11 +220,13 @@ def fit_order(ladder, errors) -> OrderFit:
                     float(slope), float(np.exp(icpt)))
 
 
-def convergence(p: float, ladder=LADDER, mode: int = 1, wall_offset: float = WALL_OFFSET,
-                quantity: str = "omega") -> OrderFit:
-    """Order in 1/N of the continuum's error for mode ``mode`` ("omega" or "shape")."""
+def convergence(chain: Scene | float, ladder=LADDER, mode: int = 1,
+                wall_offset: float = WALL_OFFSET, quantity: str = "omega") -> OrderFit:
+    """Order in 1/N of the continuum's error for mode ``mode`` ("omega" or "shape"), over
+    the scene's chain at the ladder's lengths (a bare p: the paper's chain at that p)."""
+    scene = chain if isinstance(chain, Scene) else Scene(p=chain)
     errs = []
     for n in ladder:
-        cmp = compare(Scene(p=p, N=int(n)), mode, wall_offset)
+        cmp = compare(dataclasses.replace(scene, N=int(n)), mode, wall_offset)
         errs.append((cmp.rel_err if quantity == "omega" else cmp.shape_err)[mode - 1])
     return fit_order(ladder, errs)
