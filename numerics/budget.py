@@ -17,6 +17,7 @@ from numerics.scene import Scene
 NS_PER_GRAIN_UPDATE = 10.0  # compiled kernels: 2-7 ns measured (benchmarks/chain_speed.py)
 NS_PER_DOP853_UPDATE = 60.0  # scipy's DOP853: Python overhead per stage on top of numba
 DOP853_STEPS_PER_RADIAN = 0.3  # adaptive steps per unit of omega_max t at rtol 1e-12
+WINDOW_FACTOR = 3.0  # integrated width / W in a depth study (measured ~1.5-2 at N = 1e5)
 DEFAULT_SECONDS = 3600.0
 DEFAULT_BYTES = 8 * 2**30
 
@@ -27,6 +28,16 @@ class Estimate:
     bytes: int
 
 
+def width(scene: Scene, plan: Plan) -> float:
+    """Grains integrated per stage, at most: N, or behind a trailing cut W at the deepest
+    front plus the band ahead (< WINDOW_FACTOR - 1 W there, measured)."""
+    front = plan.front
+    if front is None or front.w0 <= 0:
+        return float(scene.N)
+    deepest = (plan.t_end / front.t1) ** (1 / front.expo)
+    return min(float(scene.N), WINDOW_FACTOR * front.width(deepest))
+
+
 def estimate(scene: Scene, plan: Plan) -> Estimate:
     """Upper estimate: every grain updated at every stage (the window only saves)."""
     scheme = INTEGRATORS[plan.integrator]
@@ -34,8 +45,9 @@ def estimate(scene: Scene, plan: Plan) -> Estimate:
         steps = plan.t_end * plan.omega_max * DOP853_STEPS_PER_RADIAN
         seconds = steps * scheme.stages * scene.N * NS_PER_DOP853_UPDATE * 1e-9
     else:
-        seconds = plan.steps * scheme.stages * scene.N * NS_PER_GRAIN_UPDATE * 1e-9
-    series = (plan.samples + 1) * len(plan.record) * 3 * 8
+        seconds = plan.steps * scheme.stages * width(scene, plan) * NS_PER_GRAIN_UPDATE * 1e-9
+    rows = plan.recording.rows if plan.recording is not None else plan.samples + 1
+    series = rows * len(plan.record) * 3 * 8
     snapshots = len(plan.snapshot_rows) * scene.N * 2 * 8
     return Estimate(seconds=seconds, bytes=int(series + snapshots + 16 * 8 * scene.N))
 

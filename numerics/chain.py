@@ -16,6 +16,8 @@ compiled twin that the tests hold to it.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -73,6 +75,15 @@ class ContactLaw:
             radius=series_radius(p, coef[-1]),
             m=float(scene.m),
         )
+
+    def linearized(self) -> ContactLaw:
+        """The linearized force of [HJK eq. 3], f(r) = p r: the series cut after its first
+        term and used at every strain (contacts never open in this model)."""
+        coef = np.zeros_like(self.coef)
+        coef[0] = self.coef[0]
+        pcoef = np.zeros_like(self.pcoef)
+        pcoef[0] = self.pcoef[0]
+        return dataclasses.replace(self, coef=coef, pcoef=pcoef, radius=math.inf)
 
 
 def binomials(p: float, count: int) -> np.ndarray:

@@ -70,7 +70,8 @@ INTEGRATORS: dict[str, Integrator] = {
         # open at p = 1 (against dt omega_max = 0.15, measured); a sys variation of the fit.
         # "reference" 0.05 = 0.25/5: 2.5x below the finest ladder step, ~39x smaller error;
         # "linear reference" 0.15: 256x below the depth-fit step's error
-        steps={"run": 0.3, "depth fit": 0.6, "reference": 0.05, "linear reference": 0.15},
+        steps={"run": 0.3, "depth fit": 0.6, "depth study": 0.6, "reference": 0.05,
+               "linear reference": 0.15},
         ladders={"full": (1.5, 0.75, 0.5, 0.25, 0.125), "quick": (0.5, 0.25, 0.125)},
         drift=(_XI, _CHI, 1 - 2 * (_CHI + _XI), _CHI, _XI),
         kick=((1 - 2 * _LAMBDA) / 2, _LAMBDA, _LAMBDA, (1 - 2 * _LAMBDA) / 2)),

@@ -216,3 +216,99 @@ def advance_gear(u, r1, r2, r3, w, dt, corr, track, every, rows, row0, rec,
         record_row(u, r1, 1.0 / dt, w, row, rec, out_u, out_v, out_a, out_e, e_every, kind, p,
                    m, load, delta0, invd, coef, pcoef, radius)
     return w, work
+
+
+@njit(cache=True)
+def forces_from(u, lo, w, q, kind, p, load, invd, coef, radius):
+    """contact_forces for contacts lo-1 .. w-1 only: those acting on grains lo..w-1."""
+    k0 = max(lo - 1, 0)
+    far = 0
+    for k in range(k0, w):
+        r = (u[k] - u[k + 1]) * invd[k]
+        q[k + 1] = load[k] * series(r, coef)
+        far += abs(r) >= radius
+    if far:
+        for k in range(k0, w):
+            r = (u[k] - u[k + 1]) * invd[k]
+            if abs(r) >= radius:
+                q[k + 1] = load[k] * relative_force_far(r, kind, p)
+
+
+@njit(cache=True)
+def front_edge(u, v, w, stages, tol_u, tol_v):
+    """``window`` with tolerances: the last grain with |u| > tol_u or |v| > tol_v, plus
+    ``stages`` (tolerances 0: exactly ``window``)."""
+    i = w - 1
+    while i >= 0 and abs(u[i]) <= tol_u and abs(v[i]) <= tol_v:
+        i -= 1
+    return min(i + 1 + stages, u.shape[0] - 1)
+
+
+@njit(cache=True)
+def trailing_edge(t, lo, w, t1, expo, w0, w_exp, w_min):
+    """First integrated grain index at time t: W(n_f) grains behind the front estimate
+    n_f = (t/t1)^(1/expo), W(n) = max(w_min, w0 n^w_exp); never moves back."""
+    if w0 <= 0.0:
+        return lo
+    nf = (t / t1) ** (1.0 / expo)
+    cut = int(nf - max(w_min, w0 * nf ** w_exp)) - 1
+    return min(max(lo, cut), w)
+
+
+@njit(cache=True)
+def advance_following(u, v, w, lo, dt, drift, kick, step0, steps, tol_u, tol_v, front,
+                      rec, rec_start, rec_every, rec_row, out_u, out_v, out_a,
+                      e_every, out_e, kind, p, m, load, delta0, invd, coef, pcoef, radius):
+    """Drift-kick composition steps over the window that follows the front at both ends.
+
+    Grains below ``lo`` are frozen (no longer integrated), grains from ``w`` on are at
+    rest (or below tol_u, tol_v); ``front`` = (t1, expo, w0, w_exp, w_min) moves ``lo``
+    (trailing_edge).  Recorded grain j is sampled every rec_every[j] steps from step
+    rec_start[j] into its column, rows rec_row[j] = 0, 1, ... up to out_u.shape[0]; the
+    energy over grains 0..w-1 at every e_every-th step.  Steps step0+1 .. step0+steps.
+    Returns (w, lo, grain updates done).
+    """
+    n = u.shape[0] - 1
+    stages = kick.shape[0]
+    a = np.zeros(n + 1)
+    q = np.zeros(n + 1)
+    rows = out_u.shape[0]
+    work = 0
+    t1, expo, w0, w_exp, w_min = front
+    for step in range(step0 + 1, step0 + steps + 1):
+        for j in range(stages):
+            cd = drift[j] * dt
+            if cd != 0.0:
+                for i in range(lo, w):
+                    u[i] += cd * v[i]
+            forces_from(u, lo, w, q, kind, p, load, invd, coef, radius)
+            for i in range(lo, w):
+                a[i] = q[i] - q[i + 1]
+            ck = kick[j] * dt
+            for i in range(lo, w):
+                v[i] += ck * a[i]
+            work += w - lo
+        cd = drift[stages] * dt
+        if cd != 0.0:
+            for i in range(lo, w):
+                u[i] += cd * v[i]
+        w = front_edge(u, v, w, stages, tol_u, tol_v)
+        lo = trailing_edge(step * dt, lo, w, t1, expo, w0, w_exp, w_min)
+        for g in range(rec.shape[0]):
+            if rec_row[g] < rows and step >= rec_start[g] and rec[g] >= lo and \
+                    (step - rec_start[g]) % rec_every[g] == 0:
+                i = rec[g]
+                out_u[rec_row[g], g] = u[i]
+                out_v[rec_row[g], g] = v[i]
+                below = load[i] * relative_force((u[i] - u[i + 1]) * invd[i], kind, p, coef,
+                                                 radius)
+                above = 0.0
+                if i > 0:
+                    above = load[i - 1] * relative_force((u[i - 1] - u[i]) * invd[i - 1],
+                                                         kind, p, coef, radius)
+                out_a[rec_row[g], g] = above - below
+                rec_row[g] += 1
+        if step % e_every == 0:
+            out_e[step // e_every] = energy(u, v, 1.0, w, m, p, load, delta0, invd, pcoef,
+                                            radius)
+    return w, lo, work

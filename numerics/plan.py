@@ -10,13 +10,14 @@ audit), and the fastest mode is omega_max = 2 sqrt(mu_max/m).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
 
 from numerics.chain import ContactLaw, contact_stiffness, relative_potential
+from numerics.front_window import FrontWindow, GrainWindows
 from numerics.integrators import INTEGRATORS, Integrator
-from numerics.purpose import RUN, DepthFit, Purpose, WorkPrecisionPoint
+from numerics.purpose import RUN, DepthFit, DepthStudy, Purpose, WorkPrecisionPoint
 from numerics.scene import Scene
 
 PASS_FACTOR = 0.2  # the leading peak reaches grain n by ~1.01 t_front(n) (measured, p = 1..6)
@@ -49,6 +50,11 @@ class Plan:
     reasons: tuple[str, ...]
     scene: Scene = field(repr=False, compare=False)
     law: ContactLaw = field(repr=False, compare=False)
+    # a depth study (numerics/depth_plan.py): the window that follows the front, the
+    # grains' own recording windows (rows are then steps), the force law integrated
+    front: FrontWindow | None = None
+    recording: GrainWindows | None = None
+    model: str = "nonlinear"
 
     @property
     def sample_dt(self) -> float:
@@ -60,6 +66,8 @@ class Plan:
 
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("scene", "law")}
+        for key in ("front", "recording"):
+            d[key] = asdict(d[key]) if d[key] is not None else None
         d["sample_dt"] = self.sample_dt
         d["energy_dt"] = self.energy_dt
         return d
@@ -183,6 +191,10 @@ def choose_rtol(scene: Scene, purpose: Purpose, scheme: Integrator, choice) -> f
 def make_plan(scene: Scene, purpose: Purpose = RUN) -> Plan:
     """Choose dt, end time, sampling, recorded grains and window for ``scene`` used for
     ``purpose`` (numerics/purpose.py); what the scene gives explicitly wins."""
+    if isinstance(purpose, DepthStudy):
+        from numerics.depth_plan import depth_study_plan
+
+        return depth_study_plan(scene, purpose)
     law = ContactLaw.of(scene)
     choice = frontier_choice(scene)
     scheme = INTEGRATORS[choice.method if choice else scene.integrator]

@@ -49,6 +49,24 @@ class WorkPrecisionPoint:
     name: str = "work-precision point"
 
 
+@dataclass(frozen=True)
+class DepthStudy:
+    """Leading-peak observables on a geometric grid of grains, deep into a long chain.
+
+    Records grains ``shallowest`` .. ``deepest`` N, each only while its leading pulse
+    passes (numerics/front_window.py), and ``snapshots`` velocity snapshots of the leading
+    part of the chain geometric in time; integrates only the window that follows the front
+    at both ends where that is exact to far below the observables' accuracy.
+    """
+
+    name: str = "depth study"
+    shallowest: int = 10
+    deepest: float = 0.5
+    snapshots: int = 48
+    integrator: str = "pefrl"
+
+
 RUN = Run()
 DEPTH_FIT = DepthFit()
-Purpose = Run | DepthFit | WorkPrecisionPoint
+DEPTH_STUDY = DepthStudy()
+Purpose = Run | DepthFit | WorkPrecisionPoint | DepthStudy

@@ -46,7 +46,9 @@ def _health(plan: Plan, tol: float, u, v, energy, upto: int) -> None:
 @dataclass
 class Trajectory:
     """Recorded series (rows: t = 0 and each sample; columns: plan.record), snapshots,
-    energy above equilibrium, and the cost of the run."""
+    energy above equilibrium, and the cost of the run.  In a depth study ``t`` has a
+    column per grain (each grain its own recording window) and the snapshots hold NaN
+    outside the integrated window."""
 
     scene: Scene
     plan: Plan
@@ -178,6 +180,60 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
     return solver.nfev * n
 
 
+CHUNK_STEPS = 20000  # steps per compiled call of a depth study: progress and Ctrl-C between
+
+
+def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: dict,
+               progress: Progress | None, tol: float = np.inf) -> int:
+    """A depth study: the window that follows the front, each grain in its own recording
+    window (numerics/front_window.py); snapshots hold the integrated grains only."""
+    n, win, rec_w = law.load.shape[0], plan.front, plan.recording
+    u, v = np.zeros(n + 1), np.zeros(n + 1)
+    v[0] = v_i
+    rec = np.asarray(plan.record, dtype=np.int64) - 1
+    start = np.asarray(rec_w.start, dtype=np.int64)
+    every = np.asarray(rec_w.every, dtype=np.int64)
+    rec_row = np.zeros(len(rec), dtype=np.int64)
+    first = start == 0  # grains recorded from t = 0: the state at rest, the top's kick
+    out["u"][0, first], out["v"][0, first], out["a"][0, first] = 0.0, v[rec[first]], 0.0
+    rec_row[first] = 1
+    kind, p, m, load, delta0, invd, coef, pcoef, radius = _law_args(law)
+    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, p, load, delta0, invd, pcoef, radius)
+    w, lo, step, work = min(1 + scheme.stages, n), 0, 0, 0
+    drift, kick = np.array(scheme.drift), np.array(scheme.kick)
+    for stop in sorted(set(plan.snapshot_rows) | {plan.steps}):
+        while step < stop:
+            k = min(CHUNK_STEPS, stop - step)
+            w, lo, done = kernels.advance_following(
+                u, v, w, lo, plan.dt, drift, kick, step, k, win.tol_u, win.tol_v,
+                win.as_tuple(), rec, start, every, rec_row, out["u"], out["v"], out["a"],
+                plan.energy_every, out["energy"], *_law_args(law))
+            work += done
+            step += k
+            _health(plan, tol, u, v, out["energy"], step)
+            if progress:
+                progress(step, plan.steps)
+        if stop in plan.snapshot_rows:
+            for key, x in (("snap_u", u), ("snap_v", v)):
+                snap = np.full(n, np.nan)
+                snap[lo:w] = x[lo:w]
+                out[key].append(snap)
+    short = np.flatnonzero(rec_row < np.asarray(rec_w.needed))
+    if len(short):
+        raise NumericalFailure(f"grain {plan.record[short[0]]} left the integrated window "
+                               f"before its recording ended ({rec_row[short[0]]} of "
+                               f"{rec_w.needed[short[0]]} samples)")
+    return work
+
+
+def sample_times(plan: Plan) -> np.ndarray:
+    """The recorded times: one column (rows) or, in a depth study, one per grain."""
+    if plan.recording is None:
+        return np.arange(plan.samples + 1) * plan.sample_dt
+    r = np.arange(plan.recording.rows)[:, None]
+    return (np.asarray(plan.recording.start) + r * np.asarray(plan.recording.every)) * plan.dt
+
+
 @lru_cache(maxsize=1)
 def _warm_up() -> None:
     """Load or compile every kernel on a 2-grain chain (once), so wall_s times the run alone."""
@@ -188,6 +244,11 @@ def _warm_up() -> None:
 
 def _buffers(plan: Plan) -> dict:
     rows, cols = plan.samples + 1, len(plan.record)
+    if plan.recording is not None:  # each grain its own window: NaN until recorded
+        rows = plan.recording.rows
+        return dict(u=np.full((rows, cols), np.nan), v=np.full((rows, cols), np.nan),
+                    a=np.full((rows, cols), np.nan), snap_u=[], snap_v=[],
+                    energy=np.zeros(plan.steps // plan.energy_every + 1))
     return dict(u=np.zeros((rows, cols)), v=np.zeros((rows, cols)), a=np.zeros((rows, cols)),
                 energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
 
@@ -206,22 +267,24 @@ def simulate(planned: Scene | Plan, progress: Progress | None = None) -> Traject
     _warm_up()
     scheme = INTEGRATORS[plan.integrator]
     out = _buffers(plan)
-    rows = plan.samples + 1
     start = time.perf_counter()
-    if scheme.family == "dop853":
+    if plan.front is not None:
+        work = _following(scheme, plan, law, scene.v_i, out, progress, scene.energy_tol)
+        evals = plan.steps * scheme.stages
+    elif scheme.family == "dop853":
         work = _dop853(plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = work // scene.N
     else:
         work = _compiled(scheme, plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = plan.steps * scheme.stages
     wall = time.perf_counter() - start
-    for key in ("u", "v", "a", "energy"):
+    for key in ("u", "v", "a", "energy") if plan.recording is None else ("energy",):
         if not np.all(np.isfinite(out[key])):
             raise NumericalFailure(f"non-finite {key} in the {plan.integrator} run "
                                    f"(dt = {plan.dt:g} too large?)")
     snap_rows = np.asarray(plan.snapshot_rows, dtype=float)
     return Trajectory(
-        scene=scene, plan=plan, t=np.arange(rows) * plan.sample_dt,
+        scene=scene, plan=plan, t=sample_times(plan),
         grains=np.asarray(plan.record), u=out["u"], v=out["v"], a=out["a"],
         energy=out["energy"], energy_t=np.arange(len(out["energy"])) * plan.energy_dt,
         snapshot_t=snap_rows * plan.sample_dt,

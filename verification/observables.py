@@ -66,13 +66,23 @@ def first_peak(t: np.ndarray, x: np.ndarray, dx: np.ndarray,
     return hermite_max(t[k], t[k + 1] - t[k], x[k], x[k + 1], dx[k], dx[k + 1])
 
 
+def grain_series(traj, j: int, sign: float = 1.0) -> tuple[np.ndarray, ...]:
+    """(t, u, v, a) of recorded grain j, signed along v_i: the run's times, or in a depth
+    study the grain's own (numerics/front_window.py), up to its last recorded sample."""
+    u, v, a = (sign * x[:, j] for x in (traj.u, traj.v, traj.a))
+    if traj.t.ndim == 1:
+        return traj.t, u, v, a
+    n = int(np.count_nonzero(np.isfinite(u)))  # recorded rows first, NaN after
+    return traj.t[:n, j], u[:n], v[:n], a[:n]
+
+
 def leading_peaks(traj) -> list[dict]:
     """{grain, u_max, t_u_max, v_max, t_v_max} per recorded grain (signs: along v_i)."""
     sign = 1.0 if traj.scene.v_i >= 0 else -1.0
     rows = []
     for j, grain in enumerate(traj.grains):
-        pu = first_peak(traj.t, sign * traj.u[:, j], sign * traj.v[:, j])
-        pv = first_peak(traj.t, sign * traj.v[:, j], sign * traj.a[:, j])
+        t, u, v, a = grain_series(traj, j, sign)
+        pu, pv = first_peak(t, u, v), first_peak(t, v, a)
         rows.append(dict(grain=int(grain), u_max=sign * pu.value, t_u_max=pu.t,
                          v_max=sign * pv.value, t_v_max=pv.t))
     return rows
@@ -128,8 +138,11 @@ def crossing_time(t: np.ndarray, x: np.ndarray, level: float, stop: int) -> floa
 
 
 def leading_lobe(v: np.ndarray, fraction: float = ARRIVAL_FRACTION) -> tuple[int, int, int]:
-    """(back, peak, front) grain indices of the leading positive lobe of a v snapshot."""
-    top = float(np.max(v))
+    """(back, peak, front) grain indices of the leading positive lobe of a v snapshot
+    (NaN, grains a depth study did not integrate, counts as no signal)."""
+    if not np.any(np.isfinite(v)):
+        return (-1, -1, -1)
+    top = float(np.nanmax(v))
     if not top > 0.0:
         return (-1, -1, -1)
     front = int(np.flatnonzero(v > fraction * top)[-1])
@@ -143,10 +156,9 @@ def leading_lobe(v: np.ndarray, fraction: float = ARRIVAL_FRACTION) -> tuple[int
 
 
 def _time_readings(traj, sign: float, reflection: np.ndarray) -> dict:
-    t = traj.t
     out = {(name, r): [] for name in ("A_max", "v_max", "T_max") for r in READINGS[name]}
     for j in range(len(traj.grains)):
-        u, v, a = sign * traj.u[:, j], sign * traj.v[:, j], sign * traj.a[:, j]
+        t, u, v, a = grain_series(traj, j, sign)
         before = t <= reflection[j]
         pu, pv = first_peak(t, u, v), first_peak(t, v, a)
         out[("A_max", "first")].append(pu.value)
