@@ -21,7 +21,7 @@ from numerics.purpose import DepthStudy
 from numerics.scene import Scene
 
 ENERGY_CHECKS = 1000  # energy over the integrated grains ~1000 times a run (O(N) each)
-LINEAR_SAFETY = 10.0  # the linear model's estimated relative error stays 10x below accuracy
+LINEAR_SAFETY = 4.0  # measured: the peaks move by 0.15-0.27 x the estimate (p = 1.5, 4, N = 4000)
 
 
 def nonlinearity(scene: Scene, law: ContactLaw) -> float:

@@ -32,8 +32,8 @@ MARGIN = 12.0  # W = 12 l: the dispersive precursor from the cut is ~1e-12 at th
 W_MIN = 200  # grains: near the top the estimate of l is rough; never cut closer
 AHEAD_TOL = 1e-30  # of the impulse's scale (|v_i|, |v_i|/omega_1): ~1e-30 of any peak
 PRE_LOBES = 6.0  # recording starts 6 pulse times before the front's estimated arrival
-POST_LOBES = 8.0  # ... and ends 8 pulse times after it
-LAG = 0.01  # plus 1% of the arrival time: the leading peak trails the estimate (measured)
+POST_LOBES = 8.0  # ... and ends 8 after it: the v peak trails the estimate by ~0.2 pulse
+# widths (measured, 6 grains at h = 2000, 11 at h = 8000), the u peak a quarter period more
 ROWS = 4000  # samples per recorded grain: >= ~40 per pulse time at N = 1e6
 
 
@@ -127,13 +127,13 @@ def choose(scene: Scene, t_end: float, snapshots_asked: bool,
 
 def grain_windows(scene: Scene, record: tuple[int, ...], dt: float) -> GrainWindows:
     """Each grain recorded from PRE_LOBES pulse times before its estimated arrival to
-    POST_LOBES after it (plus LAG of the arrival time), ROWS samples."""
+    POST_LOBES after it, ROWS samples (fewer where the step is coarser)."""
     t1, expo = front_law(scene)
     start, every, needed = [], [], []
     for n in record:
         arrive, tau = t1 * n ** expo, pulse_time(scene, n)
         t_a = max(0.0, arrive - PRE_LOBES * tau)
-        t_b = arrive * (1 + LAG) + POST_LOBES * tau
+        t_b = arrive + POST_LOBES * tau
         start.append(int(t_a / dt))
         every.append(max(1, math.ceil((t_b - t_a) / (dt * (ROWS - 1)))))
         needed.append(min(ROWS, math.ceil((t_b - t_a) / (dt * every[-1])) + 1))

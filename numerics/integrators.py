@@ -69,8 +69,12 @@ INTEGRATORS: dict[str, Integrator] = {
         # "depth fit" 0.6: trajectory error <= 2e-8 (p = 1.5, 6), <= 3e-4 where contacts
         # open at p = 1 (against dt omega_max = 0.15, measured); a sys variation of the fit.
         # "reference" 0.05 = 0.25/5: 2.5x below the finest ladder step, ~39x smaller error;
-        # "linear reference" 0.15: 256x below the depth-fit step's error
-        steps={"run": 0.3, "depth fit": 0.6, "depth study": 0.6, "reference": 0.05,
+        # "linear reference" 0.15: 256x below the depth-fit step's error.  "depth study"
+        # 1.2: at depth the pulse is slow against omega_max and a 4th-order scheme's own
+        # dispersion is O(k^4), below the lattice's k^2; halving it moves the deepest local
+        # slopes of A_max, v_max by < 1e-8 (tests/test_depth_plan.py); 1.5 is stable on
+        # every studied scene (numerics/frontier.json)
+        steps={"run": 0.3, "depth fit": 0.6, "depth study": 1.2, "reference": 0.05,
                "linear reference": 0.15},
         ladders={"full": (1.5, 0.75, 0.5, 0.25, 0.125), "quick": (0.5, 0.25, 0.125)},
         drift=(_XI, _CHI, 1 - 2 * (_CHI + _XI), _CHI, _XI),

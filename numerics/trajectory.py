@@ -181,6 +181,7 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
 
 
 CHUNK_STEPS = 20000  # steps per compiled call of a depth study: progress and Ctrl-C between
+LATE = 1e-3  # a depth study's grain must start recording below 1e-3 of its peak (at rest)
 
 
 def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: dict,
@@ -218,6 +219,13 @@ def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out:
                 snap = np.full(n, np.nan)
                 snap[lo:w] = x[lo:w]
                 out[key].append(snap)
+    late = [j for j in np.flatnonzero(start > 0) if not (
+        abs(out["u"][0, j]) <= LATE * np.nanmax(np.abs(out["u"][:, j]))
+        and abs(out["v"][0, j]) <= LATE * np.nanmax(np.abs(out["v"][:, j])))]
+    if late:
+        raise NumericalFailure(f"grain {plan.record[late[0]]}: the pulse arrived before its "
+                               "recording began (faster than the linear front estimate: "
+                               "too strong an impulse for a depth study)")
     short = np.flatnonzero(rec_row < np.asarray(rec_w.needed))
     if len(short):
         raise NumericalFailure(f"grain {plan.record[short[0]]} left the integrated window "
