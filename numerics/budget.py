@@ -17,7 +17,7 @@ from numerics.scene import Scene
 NS_PER_GRAIN_UPDATE = 10.0  # compiled kernels: 2-7 ns measured (benchmarks/chain_speed.py)
 NS_PER_DOP853_UPDATE = 60.0  # scipy's DOP853: Python overhead per stage on top of numba
 DOP853_STEPS_PER_RADIAN = 0.3  # adaptive steps per unit of omega_max t at rtol 1e-12
-WINDOW_FACTOR = 3.0  # integrated width / W in a depth study (measured ~1.5-2 at N = 1e5)
+WINDOW_FACTOR = 2.0  # integrated width / W(deepest): mean 0.95 measured (N = 1e5, 1e6)
 DEFAULT_SECONDS = 3600.0
 DEFAULT_BYTES = 8 * 2**30
 
@@ -30,7 +30,7 @@ class Estimate:
 
 def width(scene: Scene, plan: Plan) -> float:
     """Grains integrated per stage, at most: N, or behind a trailing cut W at the deepest
-    front plus the band ahead (< WINDOW_FACTOR - 1 W there, measured)."""
+    front plus the band ahead (WINDOW_FACTOR W there)."""
     front = plan.front
     if front is None or front.w0 <= 0:
         return float(scene.N)

@@ -295,8 +295,8 @@ def advance_following(u, v, w, lo, dt, drift, kick, step0, steps, tol_u, tol_v, 
         w = front_edge(u, v, w, stages, tol_u, tol_v)
         lo = trailing_edge(step * dt, lo, w, t1, expo, w0, w_exp, w_min)
         for g in range(rec.shape[0]):
-            if rec_row[g] < rows and step >= rec_start[g] and rec[g] >= lo and \
-                    (step - rec_start[g]) % rec_every[g] == 0:
+            if step == rec_start[g] + rec_every[g] * rec_row[g] and rec_row[g] < rows and \
+                    rec[g] >= lo:
                 i = rec[g]
                 out_u[rec_row[g], g] = u[i]
                 out_v[rec_row[g], g] = v[i]

@@ -5,6 +5,11 @@ Time scales come from the linearized chain [HJK eq. 3] with the stiffness of con
 mu_n = p eta^(1/p) (n m g)^(1-1/p): the front reaches grain n at
 t_front(n) = integral_0^n dn' / sqrt(mu(n')/m) (a planning estimate, not a claim under
 audit), and the fastest mode is omega_max = 2 sqrt(mu_max/m).
+
+The plan is made for a purpose (numerics/purpose.py: a plain run, a depth fit, a
+work-precision point, a depth study in numerics/depth_plan.py); the steps come from the
+integrator registry (numerics/integrators.py).  A Plan carries its scene and contact law
+and is what numerics/trajectory.simulate runs.
 """
 
 from __future__ import annotations

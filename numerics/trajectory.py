@@ -215,10 +215,8 @@ def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out:
             if progress:
                 progress(step, plan.steps)
         if stop in plan.snapshot_rows:
-            for key, x in (("snap_u", u), ("snap_v", v)):
-                snap = np.full(n, np.nan)
-                snap[lo:w] = x[lo:w]
-                out[key].append(snap)
+            k = plan.snapshot_rows.index(stop)
+            out["snap_u"][k, lo:w], out["snap_v"][k, lo:w] = u[lo:w], v[lo:w]
     late = [j for j in np.flatnonzero(start > 0) if not (
         abs(out["u"][0, j]) <= LATE * np.nanmax(np.abs(out["u"][:, j]))
         and abs(out["v"][0, j]) <= LATE * np.nanmax(np.abs(out["v"][:, j])))]
@@ -254,8 +252,10 @@ def _buffers(plan: Plan) -> dict:
     rows, cols = plan.samples + 1, len(plan.record)
     if plan.recording is not None:  # each grain its own window: NaN until recorded
         rows = plan.recording.rows
+        snaps = (len(plan.snapshot_rows), plan.scene.N)
         return dict(u=np.full((rows, cols), np.nan), v=np.full((rows, cols), np.nan),
-                    a=np.full((rows, cols), np.nan), snap_u=[], snap_v=[],
+                    a=np.full((rows, cols), np.nan), snap_u=np.full(snaps, np.nan),
+                    snap_v=np.full(snaps, np.nan),
                     energy=np.zeros(plan.steps // plan.energy_every + 1))
     return dict(u=np.zeros((rows, cols)), v=np.zeros((rows, cols)), a=np.zeros((rows, cols)),
                 energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
@@ -296,7 +296,7 @@ def simulate(planned: Scene | Plan, progress: Progress | None = None) -> Traject
         grains=np.asarray(plan.record), u=out["u"], v=out["v"], a=out["a"],
         energy=out["energy"], energy_t=np.arange(len(out["energy"])) * plan.energy_dt,
         snapshot_t=snap_rows * plan.sample_dt,
-        snapshot_u=np.array(out["snap_u"]).reshape(-1, scene.N),
-        snapshot_v=np.array(out["snap_v"]).reshape(-1, scene.N),
+        snapshot_u=np.asarray(out["snap_u"]).reshape(-1, scene.N),
+        snapshot_v=np.asarray(out["snap_v"]).reshape(-1, scene.N),
         wall_s=wall, force_evals=int(evals), grain_updates=int(work),
     )

@@ -29,3 +29,18 @@ def test_deepest_recorded_peak_lies_inside_the_planned_run():
     deepest = peaks[-2]  # the last grain sits on the wall; its neighbour is the deepest free
     assert np.isfinite(deepest["t_u_max"]) and deepest["t_u_max"] < traj.t[-1] * 0.95
     assert all(np.isfinite(p["u_max"]) and p["u_max"] > 0 for p in peaks)
+
+
+def test_a_depth_study_grain_is_read_on_its_own_times_up_to_its_last_sample():
+    """Per-grain times (a column each) and NaN after the last recorded sample."""
+    from types import SimpleNamespace
+
+    from verification.observables import grain_series, leading_lobe
+
+    t = np.stack([np.arange(6) * 0.1, 5.0 + np.arange(6) * 0.2], axis=1)
+    u = np.array([[0, 1], [1, 2], [2, 3], [1, 4], [np.nan, np.nan], [np.nan, np.nan]], float)
+    traj = SimpleNamespace(t=t, u=u, v=u, a=u)
+    tt, uu, _, _ = grain_series(traj, 1, -1.0)
+    assert np.array_equal(tt, [5.0, 5.2, 5.4, 5.6]) and np.array_equal(uu, [-1, -2, -3, -4])
+    v = np.array([np.nan, np.nan, 0.0, 0.5, 1.0, 0.4, 0.0, np.nan])  # snapshot: window only
+    assert leading_lobe(v) == (3, 4, 5) and leading_lobe(np.full(4, np.nan)) == (-1, -1, -1)
