@@ -1,5 +1,5 @@
 """Fitted depth exponents of one scene, with statistical and systematic errors, against
-the theory's exponents [HJK eqs. 10, 15, 17, 18].
+the theory's exponents [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
 
 Per observable (verification/observables.py) the baseline is the first reading fitted
 over FIT_RANGE on the baseline run.  Its statistical error is the regression's; the
