@@ -5,12 +5,13 @@ from __future__ import annotations
 import math
 
 from granaudit.output import emit_json, emit_table
-from granaudit.sweep import progress_bar
+from granaudit.progress import ProgressBar
 from theory.verdict import Z_BUDGET
 from verification.cache import Cache
+from verification.exponents import depth_scene
 from verification.formula import parse_formula
 from verification.observables import READINGS
-from verification.sweep import sweep
+from verification.sweep import sweep_scenes
 
 
 def add_arguments(parser) -> None:
@@ -25,7 +26,6 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from granaudit.ranges import p_range
-    from numerics.scene import Scene
     from theory.exponents import lambdify_exponent
 
     if args.observable not in READINGS:
@@ -33,13 +33,10 @@ def run(args) -> int:
                          f"got {args.observable!r}")
     expr = parse_formula(args.formula)
     candidate = lambdify_exponent(expr)
-    ps = p_range(args.p)
-    for p in ps:
-        Scene(p=p, v_i=args.vi, N=args.N)
-    bar, tick = progress_bar("simulating")
-    with bar:
-        results = sweep(ps, (args.vi,), args.N, cache=None if args.no_cache
-                        else Cache(args.cache_dir), progress=tick)
+    scenes = [depth_scene(p, args.vi, args.N) for p in p_range(args.p)]
+    with ProgressBar() as bar:
+        results = sweep_scenes(scenes, cache=None if args.no_cache else Cache(args.cache_dir),
+                               progress=bar.stage("simulating"))
     rows = []
     for r in results:
         o, p = r["observables"][args.observable], r["scene"]["p"]

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
+from granaudit.progress import ProgressBar
 from granaudit.ranges import p_range, value_list
 from verification.cache import Cache
-from verification.sweep import DEFAULT_P, DEFAULT_VI, failed_points, regime_summary, sweep
+from verification.exponents import depth_scene
+from verification.sweep import DEFAULT_P, DEFAULT_VI, failed_points, regime_summary, sweep_scenes
 
 
 def add_arguments(parser) -> None:
@@ -21,39 +23,25 @@ def add_arguments(parser) -> None:
     parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
 
 
-def validated_grid(args) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    from numerics.scene import Scene
-
+def validated_grid(args) -> list:
+    """The depth-fit scenes of the grid, v_i outer (each Scene validates itself)."""
     ps, vis = p_range(args.p), value_list(args.vi, "--vi")
-    for p in ps:
-        for v in vis:
-            Scene(p=p, v_i=v, N=args.N)
+    scenes = [depth_scene(p, v, args.N) for v in vis for p in ps]
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
-    return ps, vis
-
-
-def progress_bar(label: str):
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
-    bar = Progress("[progress.description]{task.description}", BarColumn(),
-                   MofNCompleteColumn(), TimeElapsedColumn(), console=Console(stderr=True),
-                   transient=True)
-    task = bar.add_task(label, total=None)
-    return bar, lambda done, total: bar.update(task, completed=done, total=total)
+    return scenes
 
 
 def run(args) -> int:
     from concurrent.futures import ProcessPoolExecutor
 
-    ps, vis = validated_grid(args)
+    scenes = validated_grid(args)
     cache = None if args.no_cache else Cache(args.cache_dir)
     executor = ProcessPoolExecutor(args.workers) if args.workers else None
-    bar, tick = progress_bar("sweep")
     try:
-        with bar:
-            results = sweep(ps, vis, args.N, executor=executor, cache=cache, progress=tick)
+        with ProgressBar() as bar:
+            results = sweep_scenes(scenes, executor=executor, cache=cache,
+                                   progress=bar.stage("sweep"))
     finally:
         if executor:
             executor.shutdown(cancel_futures=True)

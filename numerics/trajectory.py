@@ -46,7 +46,9 @@ def _health(plan: Plan, tol: float, u, v, energy, upto: int) -> None:
 @dataclass
 class Trajectory:
     """Recorded series (rows: t = 0 and each sample; columns: plan.record), snapshots,
-    energy above equilibrium, and the cost of the run."""
+    energy above equilibrium, and the cost of the run.  In a depth study ``t`` has a
+    column per grain (each grain its own recording window) and the snapshots hold NaN
+    outside the integrated window."""
 
     scene: Scene
     plan: Plan
@@ -178,54 +180,123 @@ def _dop853(plan: Plan, law: ContactLaw, v_i: float, out: dict,
     return solver.nfev * n
 
 
+CHUNK_STEPS = 20000  # steps per compiled call of a depth study: progress and Ctrl-C between
+LATE = 1e-3  # a depth study's grain must start recording below 1e-3 of its peak (at rest)
+
+
+def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: dict,
+               progress: Progress | None, tol: float = np.inf) -> int:
+    """A depth study: the window that follows the front, each grain in its own recording
+    window (numerics/front_window.py); snapshots hold the integrated grains only."""
+    n, win, rec_w = law.load.shape[0], plan.front, plan.recording
+    u, v = np.zeros(n + 1), np.zeros(n + 1)
+    v[0] = v_i
+    rec = np.asarray(plan.record, dtype=np.int64) - 1
+    start = np.asarray(rec_w.start, dtype=np.int64)
+    every = np.asarray(rec_w.every, dtype=np.int64)
+    rec_row = np.zeros(len(rec), dtype=np.int64)
+    first = start == 0  # grains recorded from t = 0: the state at rest, the top's kick
+    out["u"][0, first], out["v"][0, first], out["a"][0, first] = 0.0, v[rec[first]], 0.0
+    rec_row[first] = 1
+    kind, p, m, load, delta0, invd, coef, pcoef, radius = _law_args(law)
+    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, p, load, delta0, invd, pcoef, radius)
+    w, lo, step, work = min(1 + scheme.stages, n), 0, 0, 0
+    drift, kick = np.array(scheme.drift), np.array(scheme.kick)
+    for stop in sorted(set(plan.snapshot_rows) | {plan.steps}):
+        while step < stop:
+            k = min(CHUNK_STEPS, stop - step)
+            w, lo, done = kernels.advance_following(
+                u, v, w, lo, plan.dt, drift, kick, step, k, win.tol_u, win.tol_v,
+                win.as_tuple(), rec, start, every, rec_row, out["u"], out["v"], out["a"],
+                plan.energy_every, out["energy"], *_law_args(law))
+            work += done
+            step += k
+            _health(plan, tol, u, v, out["energy"], step)
+            if progress:
+                progress(step, plan.steps)
+        if stop in plan.snapshot_rows:
+            k = plan.snapshot_rows.index(stop)
+            out["snap_u"][k, lo:w], out["snap_v"][k, lo:w] = u[lo:w], v[lo:w]
+    late = [j for j in np.flatnonzero(start > 0) if not (
+        abs(out["u"][0, j]) <= LATE * np.nanmax(np.abs(out["u"][:, j]))
+        and abs(out["v"][0, j]) <= LATE * np.nanmax(np.abs(out["v"][:, j])))]
+    if late:
+        raise NumericalFailure(f"grain {plan.record[late[0]]}: the pulse arrived before its "
+                               "recording began (faster than the linear front estimate: "
+                               "too strong an impulse for a depth study)")
+    short = np.flatnonzero(rec_row < np.asarray(rec_w.needed))
+    if len(short):
+        raise NumericalFailure(f"grain {plan.record[short[0]]} left the integrated window "
+                               f"before its recording ended ({rec_row[short[0]]} of "
+                               f"{rec_w.needed[short[0]]} samples)")
+    return work
+
+
+def sample_times(plan: Plan) -> np.ndarray:
+    """The recorded times: one column (rows) or, in a depth study, one per grain."""
+    if plan.recording is None:
+        return np.arange(plan.samples + 1) * plan.sample_dt
+    r = np.arange(plan.recording.rows)[:, None]
+    return (np.asarray(plan.recording.start) + r * np.asarray(plan.recording.every)) * plan.dt
+
+
 @lru_cache(maxsize=1)
 def _warm_up() -> None:
     """Load or compile every kernel on a 2-grain chain (once), so wall_s times the run alone."""
     for name in ("verlet", "gear"):
-        tiny = Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=())
-        _compiled(INTEGRATORS[name], make_plan(tiny), ContactLaw.of(tiny), 0.0,
-                  _buffers(make_plan(tiny)), None)
+        plan = make_plan(Scene(N=2, integrator=name, t_end=1e-3, record=(1,), snapshots=()))
+        _compiled(INTEGRATORS[name], plan, plan.law, 0.0, _buffers(plan), None)
 
 
 def _buffers(plan: Plan) -> dict:
     rows, cols = plan.samples + 1, len(plan.record)
+    if plan.recording is not None:  # each grain its own window: NaN until recorded
+        rows = plan.recording.rows
+        snaps = (len(plan.snapshot_rows), plan.scene.N)
+        return dict(u=np.full((rows, cols), np.nan), v=np.full((rows, cols), np.nan),
+                    a=np.full((rows, cols), np.nan), snap_u=np.full(snaps, np.nan),
+                    snap_v=np.full(snaps, np.nan),
+                    energy=np.zeros(plan.steps // plan.energy_every + 1))
     return dict(u=np.zeros((rows, cols)), v=np.zeros((rows, cols)), a=np.zeros((rows, cols)),
                 energy=np.zeros(plan.samples // plan.energy_every + 1), snap_u=[], snap_v=[])
 
 
-def simulate(scene: Scene, progress: Progress | None = None) -> Trajectory:
-    """Integrate [HJK eq. 1] for ``scene`` by its plan; the result is bit-reproducible.
+def simulate(planned: Scene | Plan, progress: Progress | None = None) -> Trajectory:
+    """Integrate [HJK eq. 1] by a plan (a Scene is planned as a plain run); the result is
+    bit-reproducible.
 
     Refuses (ValueError) a run beyond this machine's limits before it starts
     (numerics/budget.py); raises NumericalFailure when the integration fails.
     """
-    budget.check_size(scene)
-    plan = make_plan(scene)
+    budget.check_size(planned if isinstance(planned, Scene) else planned.scene)
+    plan = make_plan(planned) if isinstance(planned, Scene) else planned
+    scene, law = plan.scene, plan.law
     budget.check(scene, plan)
     _warm_up()
-    law = ContactLaw.of(scene)
     scheme = INTEGRATORS[plan.integrator]
     out = _buffers(plan)
-    rows = plan.samples + 1
     start = time.perf_counter()
-    if scheme.family == "dop853":
+    if plan.front is not None:
+        work = _following(scheme, plan, law, scene.v_i, out, progress, scene.energy_tol)
+        evals = plan.steps * scheme.stages
+    elif scheme.family == "dop853":
         work = _dop853(plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = work // scene.N
     else:
         work = _compiled(scheme, plan, law, scene.v_i, out, progress, scene.energy_tol)
         evals = plan.steps * scheme.stages
     wall = time.perf_counter() - start
-    for key in ("u", "v", "a", "energy"):
+    for key in ("u", "v", "a", "energy") if plan.recording is None else ("energy",):
         if not np.all(np.isfinite(out[key])):
             raise NumericalFailure(f"non-finite {key} in the {plan.integrator} run "
                                    f"(dt = {plan.dt:g} too large?)")
     snap_rows = np.asarray(plan.snapshot_rows, dtype=float)
     return Trajectory(
-        scene=scene, plan=plan, t=np.arange(rows) * plan.sample_dt,
+        scene=scene, plan=plan, t=sample_times(plan),
         grains=np.asarray(plan.record), u=out["u"], v=out["v"], a=out["a"],
         energy=out["energy"], energy_t=np.arange(len(out["energy"])) * plan.energy_dt,
         snapshot_t=snap_rows * plan.sample_dt,
-        snapshot_u=np.array(out["snap_u"]).reshape(-1, scene.N),
-        snapshot_v=np.array(out["snap_v"]).reshape(-1, scene.N),
+        snapshot_u=np.asarray(out["snap_u"]).reshape(-1, scene.N),
+        snapshot_v=np.asarray(out["snap_v"]).reshape(-1, scene.N),
         wall_s=wall, force_evals=int(evals), grain_updates=int(work),
     )
