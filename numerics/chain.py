@@ -12,6 +12,11 @@ the equation of motion is ``du_n/dt^2 = q_{n-1} - q_n`` (``q_0 = 0``, free top).
 evaluated without cancellation (series for small r), so a 1e-9 impulse is as accurate
 as a 1e-1 one.  This module is the plain-numpy reference; numerics/kernels.py is the
 compiled twin that the tests hold to it.
+
+At g = 0 (no precompression, the horizontal chain) delta0_n = 0 and the relative strain
+degenerates; the absolute-overlap model takes over: u_n is the displacement from the
+touching position, every contact starts at delta_n = 0, and ``q_n = (eta/m) max(e_n, 0)^p``
+[HJK eq. 1] (ContactLaw kind ABSOLUTE: load = eta/m, delta0 = 1, the series unused).
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from numerics.scene import Scene
 SERIES_TERMS = 9  # Taylor terms of f(r), unrolled in numerics/kernels.series
 SERIES_TAIL = 1e-17  # first omitted term / leading term inside the radius: below roundoff
 SERIES_RADIUS_MAX = 1.0 / 16  # beyond this the closed form is cheap enough and exact
+GENERAL, HERTZ, ABSOLUTE = 0, 1, 2  # ContactLaw.kind
 
 
 def static_overlap(scene: Scene) -> np.ndarray:
@@ -50,9 +56,11 @@ class ContactLaw:
     """Everything the force loop needs, as arrays (shared by numpy and numba code)."""
 
     p: float
-    kind: int  # 0: general p (series + expm1/log1p), 1: Hertz p = 3/2 (one sqrt, exact)
-    load: np.ndarray  # n g, n = 1..N  (static load per unit mass)
-    inv_delta0: np.ndarray  # 1 / delta0_n
+    # GENERAL: general p (series + expm1/log1p), HERTZ: p = 3/2 (one sqrt, exact),
+    # ABSOLUTE: g = 0, r is the absolute overlap and f(r) = max(r, 0)^p
+    kind: int
+    load: np.ndarray  # n g, n = 1..N (static load per unit mass); ABSOLUTE: eta/m
+    inv_delta0: np.ndarray  # 1 / delta0_n (ABSOLUTE: 1)
     delta0: np.ndarray
     coef: np.ndarray  # binomial(p, j), j = 1..SERIES_TERMS
     pcoef: np.ndarray  # binomial(p, j)/(j + 1): the series of the contact potential
@@ -63,6 +71,8 @@ class ContactLaw:
     def of(cls, scene: Scene) -> ContactLaw:
         p = float(scene.p)
         coef = binomials(p, SERIES_TERMS + 1)
+        if scene.g == 0:
+            return cls.absolute(scene, coef)
         delta0 = static_overlap(scene)
         return cls(
             p=p,
@@ -75,6 +85,16 @@ class ContactLaw:
             radius=series_radius(p, coef[-1]),
             m=float(scene.m),
         )
+
+    @classmethod
+    def absolute(cls, scene: Scene, coef: np.ndarray) -> ContactLaw:
+        """g = 0: q_n = (eta/m) max(e_n, 0)^p on the absolute overlap e_n [HJK eq. 1];
+        radius 0 sends every contact to the closed form (the series is never used)."""
+        ones = np.ones(scene.N)
+        return cls(p=float(scene.p), kind=ABSOLUTE, load=ones * (scene.eta / scene.m),
+                   inv_delta0=ones, delta0=ones, coef=coef[:-1],
+                   pcoef=coef[:-1] / np.arange(2, SERIES_TERMS + 2), radius=0.0,
+                   m=float(scene.m))
 
     def linearized(self) -> ContactLaw:
         """The linearized force of [HJK eq. 3], f(r) = p r: the series cut after its first
@@ -119,11 +139,13 @@ def _horner(r: np.ndarray, coef: np.ndarray) -> np.ndarray:
 def relative_force(r: np.ndarray, law: ContactLaw) -> np.ndarray:
     """f(r) = max(1 + r, 0)^p - 1 without cancellation (the force law of [HJK eq. 1])."""
     r = np.asarray(r, dtype=float)
+    if law.kind == ABSOLUTE:  # g = 0: the absolute overlap pushes, never pulls
+        return np.maximum(r, 0.0) ** law.p
     x = np.maximum(r, -1.0)
     # overflow gives inf, the true value beyond double range: the plan reads it as "beyond
     # any bound", a run as a failure (numerics/trajectory.py's health check)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        if law.kind == 1:  # p = 3/2: (1+r)^(3/2) - 1 = r (2 + r + s)/(1 + s), s = sqrt(1+r)
+        if law.kind == HERTZ:  # p = 3/2: (1+r)^(3/2) - 1 = r (2 + r + s)/(1 + s), s = sqrt(1+r)
             s = np.sqrt(1.0 + x)
             closed = x * (2.0 + x + s) / (1.0 + s)
         else:
@@ -133,9 +155,12 @@ def relative_force(r: np.ndarray, law: ContactLaw) -> np.ndarray:
 
 
 def relative_potential(r: np.ndarray, law: ContactLaw) -> np.ndarray:
-    """g(r) = integral_0^r f: the contact energy above its tangent, per n m g delta0_n."""
+    """g(r) = integral_0^r f: the contact energy above its tangent, per n m g delta0_n
+    (ABSOLUTE: max(r, 0)^(p+1)/(p+1), the energy eta delta^(p+1)/(p+1) per eta)."""
     r = np.asarray(r, dtype=float)
     p = law.p
+    if law.kind == ABSOLUTE:
+        return np.maximum(r, 0.0) ** (p + 1) / (p + 1)
     series = r * _horner(r, law.pcoef)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # inf: as above
         closed = np.expm1((p + 1) * np.log1p(np.maximum(r, -1.0))) / (p + 1) - r
@@ -158,7 +183,8 @@ def energy(u: np.ndarray, v: np.ndarray, law: ContactLaw) -> float:
     """Total energy above the static equilibrium: kinetic + contact + gravity [HJK eq. 1].
 
     Gravity's linear term cancels the contacts' tangent term exactly, leaving
-    sum m v^2/2 + sum n m g delta0_n g(e_n/delta0_n).
+    sum m v^2/2 + sum n m g delta0_n g(e_n/delta0_n); at g = 0 (ABSOLUTE)
+    sum m v^2/2 + sum eta max(e_n, 0)^(p+1)/(p+1).
     """
     r = strains(u) * law.inv_delta0
     kinetic = 0.5 * law.m * float(np.dot(v, v))

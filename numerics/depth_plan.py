@@ -54,6 +54,10 @@ def depth_record(scene: Scene, purpose: DepthStudy) -> tuple[int, ...]:
 def depth_study_plan(scene: Scene, purpose: DepthStudy) -> Plan:
     """The plan of a depth study of ``scene`` (numerics/purpose.DepthStudy)."""
     scheme = INTEGRATORS[scene.integrator]
+    if scene.g == 0:
+        raise ValueError("a depth study follows the linear front of the precompressed chain "
+                         "[HJK eq. 3]; at g = 0 there is none: run the plain plan (its active "
+                         "window, exact, follows the solitary wave)")
     if scheme.family != "splitting":
         raise ValueError(f"a depth study steps with a splitting scheme (verlet, forest_ruth, "
                          f"pefrl), got {scene.integrator!r}")

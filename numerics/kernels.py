@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 HERTZ = 1  # ContactLaw.kind for p = 3/2
+ABSOLUTE = 2  # ContactLaw.kind at g = 0: r is the absolute overlap, f(r) = max(r, 0)^p
 
 
 @njit(inline="always")
@@ -26,7 +27,14 @@ def series(r, c):
 
 @njit(inline="always")
 def relative_force_far(r, kind, p):
-    """f(r) = max(1 + r, 0)^p - 1 for |r| beyond the series radius, without cancellation."""
+    """f(r) = max(1 + r, 0)^p - 1 for |r| beyond the series radius, without cancellation
+    (ABSOLUTE, g = 0: max(r, 0)^p on the absolute overlap, every contact)."""
+    if kind == ABSOLUTE:
+        if r <= 0.0:
+            return 0.0  # open or just touching: no force [HJK eq. 1]
+        if p == 1.5:
+            return r * math.sqrt(r)
+        return r ** p
     if r <= -1.0:
         return -1.0  # the contact is open: it pushes, never pulls [HJK eq. 1]
     if kind == HERTZ:
@@ -71,12 +79,15 @@ def accelerations(u, w, a, q, kind, p, load, invd, coef, radius):
 
 
 @njit(cache=True)
-def relative_potential(r, p, pcoef, radius):
+def relative_potential(r, kind, p, pcoef, radius):
     """g(r) = integral_0^r f(s) ds, the contact energy above its tangent per n m g delta0.
 
     Inside ``radius`` the series sum_j binom(p, j) r^(j+1)/(j+1) (pcoef holds the
-    coefficients binom(p, j)/(j+1)); outside, the closed form.
+    coefficients binom(p, j)/(j+1)); outside, the closed form; ABSOLUTE (g = 0):
+    max(r, 0)^(p+1)/(p+1).
     """
+    if kind == ABSOLUTE:
+        return r ** (p + 1.0) / (p + 1.0) if r > 0.0 else 0.0
     if abs(r) < radius:
         return r * series(r, pcoef)
     if r > -1.0:
@@ -85,7 +96,7 @@ def relative_potential(r, p, pcoef, radius):
 
 
 @njit(cache=True)
-def energy(u, v, vscale, w, m, p, load, delta0, invd, pcoef, radius):
+def energy(u, v, vscale, w, m, kind, p, load, delta0, invd, pcoef, radius):
     """Energy above the static equilibrium over the active window (chain.energy's twin).
 
     The velocities are ``v * vscale`` (Gear stores dt v).
@@ -95,7 +106,7 @@ def energy(u, v, vscale, w, m, p, load, delta0, invd, pcoef, radius):
     for i in range(w):
         kin += (v[i] * vscale) ** 2
         r = (u[i] - u[i + 1]) * invd[i]
-        pot += load[i] * delta0[i] * relative_potential(r, p, pcoef, radius)
+        pot += load[i] * delta0[i] * relative_potential(r, kind, p, pcoef, radius)
     return m * (0.5 * kin + pot)
 
 
@@ -133,7 +144,8 @@ def record_row(u, v, vscale, w, row, rec, out_u, out_v, out_a, out_e, e_every, k
     """One recorded row: the recorded grains, and the energy on every e_every-th row."""
     sample(u, v, vscale, row, rec, out_u, out_v, out_a, kind, p, load, invd, coef, radius)
     if row % e_every == 0:
-        out_e[row // e_every] = energy(u, v, vscale, w, m, p, load, delta0, invd, pcoef, radius)
+        out_e[row // e_every] = energy(u, v, vscale, w, m, kind, p, load, delta0, invd, pcoef,
+                                       radius)
 
 
 @njit(cache=True)
@@ -309,6 +321,6 @@ def advance_following(u, v, w, lo, dt, drift, kick, step0, steps, tol_u, tol_v, 
                 out_a[rec_row[g], g] = above - below
                 rec_row[g] += 1
         if step % e_every == 0:
-            out_e[step // e_every] = energy(u, v, 1.0, w, m, p, load, delta0, invd, pcoef,
-                                            radius)
+            out_e[step // e_every] = energy(u, v, 1.0, w, m, kind, p, load, delta0, invd,
+                                            pcoef, radius)
     return w, lo, work

@@ -6,6 +6,10 @@ mu_n = p eta^(1/p) (n m g)^(1-1/p): the front reaches grain n at
 t_front(n) = integral_0^n dn' / sqrt(mu(n')/m) (a planning estimate, not a claim under
 audit), and the fastest mode is omega_max = 2 sqrt(mu_max/m).
 
+At g = 0 (the horizontal chain) there is no precompression and no static stiffness: the
+plan takes the absolute-overlap model (numerics/chain.py), omega_max from the impulse's own
+compression, and the front from the solitary wave's speed V(v_i) of theory/solitary_wave.py.
+
 The plan is made for a purpose (numerics/purpose.py: a plain run, a depth fit, a
 work-precision point, a depth study in numerics/depth_plan.py); the steps come from the
 integrator registry (numerics/integrators.py).  A Plan carries its scene and contact law
@@ -19,7 +23,7 @@ from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
 
-from numerics.chain import ContactLaw, contact_stiffness, relative_potential
+from numerics.chain import ABSOLUTE, ContactLaw, contact_stiffness, relative_potential
 from numerics.front_window import FrontWindow, GrainWindows
 from numerics.integrators import INTEGRATORS, Integrator
 from numerics.purpose import RUN, DepthFit, DepthStudy, Purpose, WorkPrecisionPoint
@@ -30,6 +34,10 @@ SAMPLES_PER_FAST_PERIOD = 25  # recording resolution, per period 2 pi/omega_max
 RECORD_PER_DECADE = 16  # default recorded grains: geometric in depth
 ENERGY_EVERY = 8  # energy every 8th sample: ~3 checks per fastest period, ~3% of the cost
 SNAPSHOTS = 5  # default snapshots, evenly spaced up to the deepest front time
+# g = 0: the solitary wave launched by v_i travels at V(v_m), v_m < v_i; measured
+# V/V(v_i) = 0.84-0.99 (p = 1..10, N = 300; the same at every v_i: the chain has no length
+# scale), so the front estimate is V(v_i) times SOLITARY_SLOWER below the slowest measured
+SOLITARY_SLOWER = 0.8
 
 
 @dataclass(frozen=True)
@@ -78,8 +86,19 @@ class Plan:
         return d
 
 
+def solitary_speed(scene: Scene) -> float:
+    """g = 0: the long-wave solitary wave's speed at v_m = v_i, grains per time
+    (theory/solitary_wave.py through its lambdify bridge)."""
+    from theory.solitary_wave import numeric_speed
+
+    return float(numeric_speed()(scene.p, scene.eta / scene.m, scene.v_i))
+
+
 def front_time(scene: Scene, n: float) -> float:
-    """t_front(n) = integral_0^n dn'/c(n'), c(n) = sqrt(mu(n)/m), mu(n) = C n^(1-1/p)."""
+    """t_front(n) = integral_0^n dn'/c(n'), c(n) = sqrt(mu(n)/m), mu(n) = C n^(1-1/p);
+    at g = 0 n/(SOLITARY_SLOWER V(v_i)), the solitary wave's."""
+    if scene.g == 0:
+        return n / (SOLITARY_SLOWER * solitary_speed(scene))
     c_coef = scene.p * scene.eta ** (1 / scene.p) * (scene.m * scene.g) ** (1 - 1 / scene.p)
     expo = (1 + 1 / scene.p) / 2
     return math.sqrt(scene.m / c_coef) * n ** expo / expo
@@ -101,11 +120,25 @@ def top_compression(scene: Scene, law: ContactLaw) -> float:
 
 
 def omega_max(scene: Scene, law: ContactLaw) -> float:
-    """2 sqrt(mu_max/m): the static stiffest contact, or the top one under the impulse."""
-    mu = float(contact_stiffness(scene).max())
+    """2 sqrt(mu_max/m): the static stiffest contact, or the top one under the impulse
+    (g = 0: the top contact holding all of m v_i^2/2, p eta delta_top^(p-1); no static one)."""
     r = top_compression(scene, law)
+    if law.kind == ABSOLUTE:
+        return 2.0 * math.sqrt(scene.p * scene.eta * r ** (scene.p - 1) / scene.m)
+    mu = float(contact_stiffness(scene).max())
     mu_top = scene.p * scene.eta * (law.delta0[0] * (1 + r)) ** (scene.p - 1)
     return 2.0 * math.sqrt(max(mu, mu_top) / scene.m)
+
+
+def absolute_reason(scene: Scene, law: ContactLaw, w_max: float) -> str:
+    """Why g = 0 is integrated on absolute overlaps, and where its time scales come from."""
+    return (f"g = 0: absolute-overlap model, F = eta max(delta, 0)^p with delta the absolute "
+            "overlap, every contact initially just touching (no precompression: relative "
+            f"strains delta/delta0 degenerate); omega_max = {w_max:.4g} from the impulse's own "
+            f"compression delta_top = {top_compression(scene, law):.4g} (no static stiffness "
+            f"exists); front at {SOLITARY_SLOWER:g} V(v_i) = "
+            f"{SOLITARY_SLOWER * solitary_speed(scene):.4g} grains per time, the solitary "
+            "wave's speed [theory/solitary_wave.py]")
 
 
 def default_record(N: int) -> tuple[int, ...]:
@@ -206,6 +239,8 @@ def make_plan(scene: Scene, purpose: Purpose = RUN) -> Plan:
     record = choose_record(scene, purpose)
     w_max = omega_max(scene, law)
     reasons = [choice.reason] if choice else []
+    if law.kind == ABSOLUTE:
+        reasons.append(absolute_reason(scene, law, w_max))
     if purpose.name != RUN.name:
         reasons.append(f"purpose: {purpose.name}")
     t_front = front_time(scene, record[-1])

@@ -10,6 +10,10 @@ Indexing, used the same way everywhere in granaudit (theory and numerics):
   [HJK eq. 19, "mgn = eta delta_n^p"];
 * arrays are 0-based: grain n is index ``n - 1``, contact n is index ``n - 1``.
 
+At g = 0 (the horizontal chain) there is no precompression: every contact starts just
+touching, ``delta_n = 0``, and the state is the displacement from that touching position
+(numerics/chain.py, the absolute-overlap model).
+
 This is the paper's contact numbering of the text after [HJK eq. 1]
 ("delta_n = Delta0 - (z_{n+1} - z_n)").  [HJK eq. 3] instead attaches mu_n to the
 bond *above* grain n; theory/ states and checks that shift.
@@ -60,10 +64,11 @@ class Scene:
     accuracy: float | None = None
 
     def __post_init__(self) -> None:
-        for name in ("p", "b", "m", "g", "diameter"):
+        for name in ("p", "b", "m", "diameter"):
             _finite_positive(name, getattr(self, name))
         if not P_RANGE[0] <= self.p <= P_RANGE[1]:
             raise ValueError(f"p must be in [{P_RANGE[0]:g}, {P_RANGE[1]:g}], got {self.p!r}")
+        self._check_gravity()
         if not isinstance(self.N, int) or isinstance(self.N, bool) or self.N < 2:
             raise ValueError(f"N must be an integer >= 2, got {self.N!r}")
         if not isinstance(self.v_i, (int, float)) or not abs(self.v_i) <= V_I_MAX:
@@ -88,6 +93,19 @@ class Scene:
                                                        and self.accuracy is not None):
             raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)} "
                              f"(or 'auto' with an accuracy), got {self.integrator!r}")
+
+    def _check_gravity(self) -> None:
+        """g >= 0; g = 0 (no precompression) needs p >= 1 and a pushing impulse v_i > 0."""
+        g = self.g
+        if not isinstance(g, (int, float)) or isinstance(g, bool) or not math.isfinite(g) \
+                or g < 0:
+            raise ValueError(f"g must be a finite number >= 0, got {g!r}")
+        if g == 0 and self.p < 1:
+            raise ValueError(f"g = 0 needs p >= 1: at p = {self.p:g} < 1 the contact stiffness "
+                             "p eta delta^(p-1) is infinite at touching, no step resolves it")
+        if g == 0 and isinstance(self.v_i, (int, float)) and not self.v_i > 0:
+            raise ValueError(f"g = 0 needs v_i > 0: with v_i = {self.v_i!r} the top contact "
+                             "opens (or nothing moves) and no wave is launched")
 
     def _check_record(self) -> None:
         if self.record is None:

@@ -91,8 +91,10 @@ def _gear_start(plan: Plan, law: ContactLaw, u: np.ndarray, v: np.ndarray) -> tu
     uu = u[:-1]
     a = chain.accelerations(uu, law)
     # dq_n/dt = n g f'(r) de_n/dt / delta0_n, f'(r) = p (1 + r)^(p-1): the exact jerk
+    # (g = 0, ABSOLUTE: f'(r) = p max(r, 0)^(p-1), the compressing side at touching)
     r = chain.strains(uu) * law.inv_delta0
-    stiff = law.load * law.inv_delta0 * law.p * np.maximum(1 + r, 0.0) ** (law.p - 1)
+    base = np.maximum(r, 0.0) if law.kind == chain.ABSOLUTE else np.maximum(1 + r, 0.0)
+    stiff = law.load * law.inv_delta0 * law.p * base ** (law.p - 1)
     dq = stiff * chain.strains(v[:-1])
     b = np.concatenate(([0.0], dq[:-1])) - dq
     pad = lambda x: np.append(x, 0.0)  # noqa: E731
@@ -110,7 +112,8 @@ def _compiled(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out: 
     kind, p, m, load, delta0, invd, coef, pcoef, radius = _law_args(law)
     kernels.sample(u, v, 1.0, 0, rec, out["u"], out["v"], out["a"],
                    kind, p, load, invd, coef, radius)
-    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, p, load, delta0, invd, pcoef, radius)
+    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, kind, p, load, delta0, invd, pcoef,
+                                        radius)
     nonzero = np.flatnonzero(np.any([u, v] + list(gear or ()), axis=0))
     w, work, row = min(int(nonzero.max(initial=-1)) + 1 + scheme.stages, n), 0, 1
     for stop in sorted(set(plan.snapshot_rows) | {plan.samples}):
@@ -199,7 +202,8 @@ def _following(scheme: Integrator, plan: Plan, law: ContactLaw, v_i: float, out:
     out["u"][0, first], out["v"][0, first], out["a"][0, first] = 0.0, v[rec[first]], 0.0
     rec_row[first] = 1
     kind, p, m, load, delta0, invd, coef, pcoef, radius = _law_args(law)
-    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, p, load, delta0, invd, pcoef, radius)
+    out["energy"][0] = kernels.energy(u, v, 1.0, n, m, kind, p, load, delta0, invd, pcoef,
+                                        radius)
     w, lo, step, work = min(1 + scheme.stages, n), 0, 0, 0
     drift, kick = np.array(scheme.drift), np.array(scheme.kick)
     for stop in sorted(set(plan.snapshot_rows) | {plan.steps}):

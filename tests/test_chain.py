@@ -72,8 +72,8 @@ def test_compiled_accelerations_and_energy_match_numpy(seed, p, scale):
     ref = chain.accelerations(u[:n], law)
     q_pad = np.abs(np.concatenate(([0.0], q_ref)))
     assert np.all(np.abs(a[:n] - ref) <= 2 * tol * (q_pad[:-1] + q_pad[1:]))
-    e = kernels.energy(u, v, 1.0, n, law.m, law.p, law.load, law.delta0, law.inv_delta0,
-                       law.pcoef, law.radius)
+    e = kernels.energy(u, v, 1.0, n, law.m, law.kind, law.p, law.load, law.delta0,
+                       law.inv_delta0, law.pcoef, law.radius)
     e_ref = chain.energy(u[:n], v[:n], law)
     assert abs(e - e_ref) <= 1e-13 * abs(e_ref)  # two summation orders of n = 64 terms
 
