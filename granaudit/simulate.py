@@ -29,6 +29,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--p", type=float, default=d.p, help="contact exponent (default 1.5)")
     parser.add_argument("--vi", type=float, default=d.v_i, help="impulse of the top grain")
     parser.add_argument("--N", type=int, default=d.N, help="number of grains")
+    parser.add_argument("--g", type=float, default=d.g,
+                        help="gravity (default 1, the vertical chain; 0: the horizontal chain, "
+                             "no precompression, absolute overlaps)")
     parser.add_argument("--integrator", default=None,
                         help=f"one of {', '.join(INTEGRATORS)} (default {d.integrator}; with "
                              "--accuracy: the frontier's pick)")
@@ -46,7 +49,7 @@ def add_arguments(parser) -> None:
 
 def scene_of(args) -> Scene:
     integrator = args.integrator or ("auto" if args.accuracy is not None else Scene.integrator)
-    return Scene(p=args.p, v_i=args.vi, N=args.N, integrator=integrator, dt=args.dt,
+    return Scene(p=args.p, v_i=args.vi, N=args.N, g=args.g, integrator=integrator, dt=args.dt,
                  accuracy=args.accuracy,
                  t_end=args.t_end, record=grain_list(args.record) if args.record else None,
                  window=not args.no_window)

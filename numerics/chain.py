@@ -47,6 +47,8 @@ def contact_stiffness(scene: Scene) -> np.ndarray:
     The linearized force constants of [HJK eq. 3], here attached to contact n below
     grain n (the paper attaches mu_n to the bond above grain n).
     """
+    if scene.g == 0:
+        raise ValueError("g = 0 has no static stiffness: every contact starts just touching")
     n = np.arange(1, scene.N + 1, dtype=float)
     return scene.p * n * scene.m * scene.g / static_overlap(scene)
 

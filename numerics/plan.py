@@ -153,6 +153,10 @@ def frontier_choice(scene: Scene):
     None without an accuracy, or when integrator and dt are both given (they win)."""
     if scene.accuracy is None or (scene.integrator != "auto" and scene.dt is not None):
         return None
+    if scene.g == 0:
+        raise ValueError("accuracy at g = 0 is refused: the frontier (numerics/frontier.json) "
+                         "was measured on the precompressed chain, and at g = 0 the force is "
+                         "only C^1 at touching (the schemes' orders drop): give dt instead")
     from numerics.frontier import choose
 
     return choose(scene.accuracy, None if scene.integrator == "auto" else scene.integrator)

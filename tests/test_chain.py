@@ -87,3 +87,44 @@ def test_potential_is_the_integral_of_the_force(p):
             ref = float(mpmath.quad(lambda s: exact_f(float(s), p), nodes))
         got = float(chain.relative_potential(np.array(r), law))
         assert abs(got - ref) <= 1e-12 * abs(ref)  # quadrature of a kinked integrand: 12 digits
+
+
+@given(st.integers(0, 2**32 - 1), st.sampled_from([1.0, 1.5, 2.0, 3.7]))
+def test_absolute_overlaps_at_g_zero_compiled_against_numpy(seed, p):
+    """g = 0: q_n = (eta/m) max(e_n, 0)^p on the absolute overlap, open contacts exert
+    nothing, and the compiled kernels give numpy's forces and energy."""
+    n = 64
+    scene = Scene(p=p, N=n, g=0.0)
+    law = ContactLaw.of(scene)
+    assert law.kind == chain.ABSOLUTE
+    rng = np.random.default_rng(seed)
+    u = np.append(rng.normal(size=n) * 1e-3, 0.0)
+    v = np.append(rng.normal(size=n), 0.0)
+    e = chain.strains(u[:n])
+    q_ref = scene.eta / scene.m * np.where(e > 0, np.abs(e) ** p, 0.0)
+    assert np.array_equal(law.load * chain.relative_force(e, law), q_ref)
+    a, q = np.zeros(n + 1), np.zeros(n + 1)
+    kernels.accelerations(u, n, a, q, law.kind, law.p, law.load, law.inv_delta0, law.coef,
+                          law.radius)
+    tol = 4 * p * 2.2e-16  # one pow (or x sqrt x) per force: a few ulp times the condition p
+    assert np.all(np.abs(q[1:] - q_ref) <= tol * q_ref)
+    e_k = kernels.energy(u, v, 1.0, n, law.m, law.kind, law.p, law.load, law.delta0,
+                         law.inv_delta0, law.pcoef, law.radius)
+    e_ref = 0.5 * scene.m * np.dot(v, v) + scene.eta * np.sum(
+        np.where(e > 0, np.abs(e) ** (p + 1), 0.0)) / (p + 1)
+    assert abs(e_k - e_ref) <= 1e-13 * e_ref  # two summation orders of 64 terms
+    assert abs(chain.energy(u[:n], v[:n], law) - e_ref) <= 1e-13 * e_ref
+
+
+def test_absolute_potential_is_the_integral_of_the_force():
+    law = ContactLaw.of(Scene(p=1.5, N=2, g=0.0))
+    for r in (-0.3, 0.0, 1e-6, 2e-3, 0.4):
+        with mpmath.workdps(30):
+            ref = float(mpmath.quad(lambda s: max(s, 0) ** mpmath.mpf(1.5), [0, r]))
+        got = float(chain.relative_potential(np.array(r), law))
+        assert abs(got - ref) <= 1e-14 * max(abs(ref), 1e-300)  # smooth integrand on [0, r]
+
+
+def test_g_zero_has_no_static_stiffness():
+    with pytest.raises(ValueError, match="g = 0"):
+        chain.contact_stiffness(Scene(N=4, g=0.0))

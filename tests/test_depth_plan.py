@@ -62,3 +62,9 @@ def test_a_million_grains_are_planned_within_this_machines_budget():
     est = budget.check(scene, plan)
     assert plan.front.w0 > 0 and est.seconds < 600 and est.bytes < 2 * 2**30
     assert plan.record[0] == 10 and plan.record[-1] <= scene.N // 2 and len(plan.record) > 70
+
+
+def test_a_depth_study_at_g_zero_is_refused_with_its_reason():
+    with pytest.raises(ValueError, match="no precompression|at g = 0") as info:
+        make_plan(Scene(N=1000, g=0.0, integrator="pefrl"), DEPTH_STUDY)
+    assert "\n" not in str(info.value)

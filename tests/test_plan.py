@@ -68,3 +68,20 @@ def test_a_plan_carries_its_scene_and_law_and_reports_its_choices():
     d = plan.to_dict()
     assert "scene" not in d and "law" not in d and d["purpose"] == "run"
     assert np.array_equal(simulate(plan).u, simulate(scene).u)
+
+
+def test_g_zero_plans_absolute_overlaps_and_says_why():
+    """The horizontal chain: the absolute-overlap model, omega_max from the impulse's own
+    compression 2 sqrt(p eta delta_top^(p-1)/m), eta delta_top^(p+1)/(p+1) = m v_i^2/2."""
+    scene = Scene(N=200, g=0.0, v_i=0.1)
+    plan = make_plan(scene)
+    assert plan.law.kind == 2 and "absolute-overlap" in plan.reasons[0]
+    d_top = ((scene.p + 1) * scene.m * scene.v_i**2 / (2 * scene.eta)) ** (1 / (scene.p + 1))
+    w = 2 * (scene.p * scene.eta * d_top ** (scene.p - 1) / scene.m) ** 0.5
+    assert abs(plan.omega_max / w - 1) < 1e-12  # bisection to 80 halvings: roundoff
+    assert plan.t_end > front_time(scene, 200) and plan.window
+
+
+def test_g_zero_refuses_an_accuracy_measured_on_the_vertical_chain():
+    with pytest.raises(ValueError, match="g = 0"):
+        make_plan(Scene(N=50, g=0.0, accuracy=1e-6, integrator="auto"))

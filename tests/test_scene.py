@@ -44,3 +44,20 @@ def test_p_is_accepted_exactly_inside_the_supported_range(p):
     else:
         with pytest.raises(ValueError):
             Scene(p=p, N=2)
+
+
+@pytest.mark.parametrize(("changes", "word"), [
+    ({"g": -1.0}, "g must be"), ({"g": -1e-300}, "g must be"), ({"g": math.inf}, "g must be"),
+    ({"g": "0"}, "g must be"), ({"g": 0.0, "p": 0.7}, "p >= 1"),
+    ({"g": 0.0, "v_i": -0.1}, "v_i > 0"), ({"g": 0.0, "v_i": 0.0}, "v_i > 0"),
+])
+def test_gravity_is_refused_below_zero_and_g_zero_needs_a_push(changes, word):
+    """g = 0 (the horizontal chain) is a scene; g < 0, or g = 0 without a wave to launch
+    (a pull, no push) or with an infinitely stiff touching contact (p < 1), is not."""
+    with pytest.raises(ValueError, match=word) as info:
+        Scene(N=10, **changes)
+    assert "\n" not in str(info.value)
+
+
+def test_the_horizontal_chain_is_a_scene():
+    assert Scene(g=0.0, N=10).g == 0.0 and Scene(g=0, p=1.0, N=10).p == 1.0

@@ -5,6 +5,7 @@ import pytest
 
 from numerics.chain import ContactLaw, static_overlap
 from numerics.integrators import INTEGRATORS
+from numerics.plan import make_plan
 from numerics.scene import Scene
 from numerics.trajectory import simulate
 
@@ -80,3 +81,29 @@ def test_paper_scene_dop853_agrees_with_verlet_on_a_short_chain():
 def test_contact_law_kind_is_hertz_only_at_three_halves():
     assert ContactLaw.of(Scene(p=1.5, N=2)).kind == 1
     assert ContactLaw.of(Scene(p=1.7, N=2)).kind == 0
+
+
+def _loglog_slope(x, y):
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+@pytest.mark.parametrize(("name", "order"), [("verlet", 1.8), ("pefrl", 2.0)])
+def test_g_zero_energy_is_conserved_to_the_integrators_order(name, order):
+    """Kinetic + eta delta^(p+1)/(p+1) at g = 0, before the pulse reaches the wall: the drift
+    falls with dt at verlet's order 2 (bound 1.8: a fit over a pre-asymptotic ladder; measured
+    2.4) and at >= 2 for pefrl, whose 4 drops to ~2.6 (measured) because eta max(delta, 0)^p
+    is only C^1 where each contact starts touching."""
+    kw = dict(N=300, p=1.5, v_i=0.1, g=0.0, integrator=name, record=(150,), t_end=8.0)
+    w = make_plan(Scene(**kw)).omega_max
+    knobs = np.array([0.4, 0.2, 0.1, 0.05])
+    drift = np.array([simulate(Scene(**kw, dt=k / w)).energy_drift_rel for k in knobs])
+    assert np.all(drift > 0) and drift[-1] < 1e-4
+    assert _loglog_slope(knobs, drift) >= order, drift
+
+
+def test_g_zero_window_changes_no_bit():
+    kw = dict(N=200, g=0.0, record=(1, 50, 200))
+    a, b = simulate(Scene(**kw)), simulate(Scene(**kw, window=False))
+    assert a.grain_updates < b.grain_updates
+    for key in ("u", "v", "energy", "snapshot_v"):
+        assert np.array_equal(getattr(a, key), getattr(b, key)), key

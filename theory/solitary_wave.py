@@ -122,11 +122,12 @@ def support_width() -> sp.Expr:
     return simplify_positive(sp.pi / solitary_wave().beta)
 
 
-def velocity_fwhm() -> sp.Expr:
-    """Full width at half maximum, in grains, of v ~ delta ~ cos(beta s)^(2/(p-1))."""
+def velocity_width(fraction=sp.Rational(1, 2)) -> sp.Expr:
+    """Grains where v ~ delta ~ cos(beta s)^(2/(p-1)) exceeds ``fraction`` of its peak
+    (1/2: the full width at half maximum)."""
     wave = solitary_wave()
     power = simplify_positive(wave.k / M.p)
-    return 2 * sp.acos(sp.Rational(1, 2) ** (1 / power)) / wave.beta
+    return 2 * sp.acos(sp.sympify(fraction) ** (1 / power)) / wave.beta
 
 
 def numeric_speed():
