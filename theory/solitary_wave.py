@@ -122,7 +122,10 @@ def support_width() -> sp.Expr:
     return simplify_positive(sp.pi / solitary_wave().beta)
 
 
-def velocity_width(fraction=sp.Rational(1, 2)) -> sp.Expr:
+HALF = sp.Rational(1, 2)
+
+
+def velocity_width(fraction=HALF) -> sp.Expr:
     """Grains where v ~ delta ~ cos(beta s)^(2/(p-1)) exceeds ``fraction`` of its peak
     (1/2: the full width at half maximum)."""
     wave = solitary_wave()
