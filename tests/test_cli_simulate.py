@@ -39,3 +39,20 @@ def test_bad_input_is_one_line_and_exit_code_2(args):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+
+
+def test_g_zero_is_the_horizontal_chain_with_the_usual_peaks(capsys):
+    assert main(["simulate", "--g", "0", "--N", "200", "--record", "50,100", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["scene"]["g"] == 0.0 and "absolute-overlap" in doc["plan"]["reasons"][0]
+    assert [p["grain"] for p in doc["peaks"]] == [50, 100]
+    v50, v100 = (p["v_max"] for p in doc["peaks"])
+    assert abs(v100 / v50 - 1) < 1e-4  # a solitary wave: the same peak at both grains
+
+
+@pytest.mark.parametrize("args", [["--g", "-1"], ["--g", "nan"], ["--g", "0", "--vi", "-0.1"],
+                                  ["--g", "0", "--p", "0.7"], ["--g", "x"]])
+def test_bad_gravity_is_one_line_and_exit_code_2(args):
+    proc = run_cli("simulate", "--N", "20", *args)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1

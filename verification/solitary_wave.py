@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from numerics.chain import ContactLaw, relative_force
+from numerics.chain import ABSOLUTE, ContactLaw, relative_force
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
 from verification.observables import first_peak, grain_series
@@ -115,7 +115,7 @@ def pulse_track(traj: Trajectory, shallowest: float, deepest: float) -> PulseTra
 
 def chain_run(p: float, v_i: float, N: int, g: float, t_end: float | None = None) -> Trajectory:
     """One chain, every STRIDE-th grain and the wall grain recorded, SNAPSHOTS snapshots."""
-    record = tuple(sorted(set(range(STRIDE, N + 1, STRIDE)) | {N}))
+    record = tuple(sorted(set(range(STRIDE, N + 1, STRIDE)) | {N // 2, N // 2 + 1, N}))
     scene = Scene(p=p, v_i=v_i, N=N, g=g, integrator=INTEGRATOR, record=record)
     if t_end is None:
         from numerics.plan import front_time
@@ -126,19 +126,30 @@ def chain_run(p: float, v_i: float, N: int, g: float, t_end: float | None = None
                           t_end=t_end, snapshots=times))
 
 
-def wall_excess(traj: Trajectory) -> tuple[np.ndarray, np.ndarray]:
-    """(t, (F_N - F0_N)/m): the wall's reaction above its static value, from grain N."""
+def wall_excess(traj: Trajectory) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(t, q, dq/dt), q = (F_N - F0_N)/m: the wall's reaction above its static value, and
+    its rate load f'(r) v_N/delta0_N, from grain N [HJK eq. 1]."""
     law = ContactLaw.of(traj.scene)
     j = int(np.flatnonzero(traj.grains == traj.scene.N)[0])
     r = traj.u[:, j] * law.inv_delta0[-1]
-    return traj.t, law.load[-1] * relative_force(r, law)
+    base = np.maximum(r, 0.0) if law.kind == ABSOLUTE else np.maximum(1.0 + r, 0.0)
+    rate = law.load[-1] * law.p * base ** (law.p - 1) * traj.v[:, j] * law.inv_delta0[-1]
+    return traj.t, law.load[-1] * relative_force(r, law), rate
+
+
+def impulse_integral(t: np.ndarray, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+    """integral_0^t q, cumulative: the trapezoid with its Hermite end correction
+    h^2 (q'_0 - q'_1)/12, exact for cubics."""
+    h = np.diff(t)
+    pieces = 0.5 * h * (q[1:] + q[:-1]) + h**2 * (dq[:-1] - dq[1:]) / 12.0
+    return np.concatenate(([0.0], np.cumsum(pieces)))
 
 
 def momentum_balance(traj: Trajectory) -> dict:
     """P(t) against m v_i + external impulse, and until when P = m v_i holds."""
     scene = traj.scene
-    t, q = wall_excess(traj)
-    impulse = -scene.m * np.concatenate(([0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(t))))
+    t, q, dq = wall_excess(traj)
+    impulse = -scene.m * impulse_integral(t, q, dq)
     p0 = scene.m * scene.v_i
     momentum = scene.m * traj.snapshot_v.sum(axis=1)
     predicted = p0 + np.interp(traj.snapshot_t, t, impulse)
@@ -161,6 +172,21 @@ def momentum_balance(traj: Trajectory) -> dict:
     }
 
 
+def overlap_shape(traj: Trajectory, speed: float) -> dict:
+    """The overlap delta = u_n - u_{n+1} at the middle contact n = N/2, the variable of
+    theory's long-wave solution: its widths at LEVELS (grains) and v_max/(V delta_max),
+    1 in the long-wave limit."""
+    n = traj.scene.N // 2
+    j, k = (int(np.flatnonzero(traj.grains == x)[0]) for x in (n, n + 1))
+    t = traj.t
+    d, dd = traj.u[:, j] - traj.u[:, k], traj.v[:, j] - traj.v[:, k]
+    peak = first_peak(t, d, dd)
+    vpeak = first_peak(t, traj.v[:, j], traj.a[:, j])
+    widths = [width_time(t, d, peak.t, f * peak.value) * speed for f in LEVELS]
+    return {"contact": n, "width_grains": widths[0], "foot_width_grains": widths[1],
+            "v_over_V_delta": vpeak.value / (speed * peak.value)}
+
+
 def speed_and_shape(traj: Trajectory) -> dict:
     """Horizontal chain: speed (grains per time), and the relative change of speed, peak
     and width over FORMED N .. DEEPEST N, with regression errors."""
@@ -179,6 +205,7 @@ def speed_and_shape(traj: Trajectory) -> dict:
         "width_grains": float(np.mean(width)),
         "width_rel_change": rel_change(track.grain, width).to_dict(),
         "foot_width_grains": float(np.mean(track.foot_t * speed.value)),
+        "overlap": overlap_shape(traj, speed.value),
         "grains": [float(track.grain[0]), float(track.grain[-1])],
     }
 
@@ -216,6 +243,8 @@ def speed_amplitude(p: float, v_is: tuple[float, ...], N: int) -> dict:
             "width_grains": [r["width_grains"] for r in rows],
             "width_continuum": float(lambdify_exponent(velocity_width(LEVELS[0]))(p)),
             "foot_width_grains": [r["foot_width_grains"] for r in rows],
+            "overlap_width_grains": rows[0]["overlap"]["width_grains"],
+            "overlap_foot_width_grains": rows[0]["overlap"]["foot_width_grains"],
             "foot_width_continuum": float(lambdify_exponent(velocity_width(LEVELS[1]))(p)),
             "support_continuum": float(lambdify_exponent(support_width())(p))}
 
