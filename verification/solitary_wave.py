@@ -11,6 +11,11 @@ measurements give power laws in depth instead.  Energy: its relative drift.  Mom
 P(t) = sum m v_n against m v_i plus the external impulse; in coordinates relative to the
 equilibrium gravity's N m g t and the wall's static reaction cancel, and what is left is
 the wall's excess reaction -integral (F_N - F0_N) dt, zero until the pulse reaches it.
+
+The g = 0 chain has no length scale but the amplitude: u -> lambda u, t -> lambda^((1-p)/2) t
+maps a run at one v_i onto the run at another, and the plan's step scales with it, so the
+fitted q is exact to roundoff; what the fit tests is theory's q, and the long-wave
+solution's prefactor and widths are compared, not assumed.
 """
 
 from __future__ import annotations
