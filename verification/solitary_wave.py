@@ -31,7 +31,7 @@ from numerics.trajectory import Trajectory, simulate
 from verification.observables import first_peak, grain_series
 
 V_I_LADDER = (0.01, 0.03, 0.1, 0.3, 1.0)  # two decades of impulse for V ~ v_m^q
-FORMED = 0.2  # of N: the solitary wave has formed (v_max steady to 1e-6 from ~30 grains)
+FORMED = 0.2  # of N: the wave has formed (p = 3/2: v_max within 3e-6 of its plateau from grain 20)
 DEEPEST = 0.8  # of N: the pulse's half-maximum tail is clear of the wall's echo
 STRIDE = 5  # record every 5th grain
 SNAPSHOTS = 40  # momentum P(t) of the whole chain at 40 times
