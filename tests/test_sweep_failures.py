@@ -15,10 +15,10 @@ from verification.sweep import JOB, failed_points, sweep
 def test_a_failed_point_keeps_the_others_and_is_not_cached(tmp_path, monkeypatch):
     real = sweep_module.exponents_job
 
-    def job(p, v_i, N):
-        if p == 2.0:
+    def job(scene):
+        if scene.p == 2.0:
             raise NumericalFailure("energy drift 0.5 beyond the tolerance")
-        return real(p, v_i, N)
+        return real(scene)
 
     monkeypatch.setattr(sweep_module, "exponents_job", job)
     cache = Cache(tmp_path)
