@@ -11,6 +11,8 @@ from __future__ import annotations
 import pathlib
 import time
 
+from granaudit import executor
+
 
 def add_arguments(parser) -> None:
     parser.add_argument("--out", required=True, help="output folder (created if missing)")
@@ -21,12 +23,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--cache-dir", default=None, help="cache folder (default: "
                         "$GRANAUDIT_CACHE or ~/.cache/granaudit)")
     parser.add_argument("--no-pdf", action="store_true", help="write the .tex only")
-    parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    executor.add_arguments(parser)
 
 
 def _validated(args) -> pathlib.Path:
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    executor.validate(args)
     if args.title is not None and not args.title.strip():
         raise ValueError("--title must not be empty")
     from granaudit.destination import writable_folder
@@ -74,8 +75,9 @@ def run(args) -> int:
     start = time.perf_counter()
     cache = None if args.no_cache else Cache(args.cache_dir)
     bar, tick = _progress()
-    with bar:
-        bundle = collect(quick=args.quick, cache=cache, progress=tick, workers=args.workers)
+    with executor.cluster(args) as pool, bar:
+        bundle = collect(quick=args.quick, cache=cache, progress=tick, workers=args.workers,
+                         executor=pool)
         rep = write_report(bundle, out, args.title, build=not args.no_pdf, progress=tick,
                            figure_cache=cache.folder / "figures" if cache else None)
     b = rep.build

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from granaudit import executor
 from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.ranges import p_range, value_list
@@ -18,7 +19,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-cache", action="store_true", help="recompute everything")
     parser.add_argument("--cache-dir", default=None, help="cache folder (default: "
                         "$GRANAUDIT_CACHE or ~/.cache/granaudit)")
-    parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    executor.add_arguments(parser)
 
 
 def validated_grid(args) -> tuple[tuple[float, ...], tuple[float, ...]]:
@@ -28,8 +29,7 @@ def validated_grid(args) -> tuple[tuple[float, ...], tuple[float, ...]]:
     for p in ps:
         for v in vis:
             Scene(p=p, v_i=v, N=args.N)
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    executor.validate(args)
     return ps, vis
 
 
@@ -45,18 +45,11 @@ def progress_bar(label: str):
 
 
 def run(args) -> int:
-    from concurrent.futures import ProcessPoolExecutor
-
     ps, vis = validated_grid(args)
     cache = None if args.no_cache else Cache(args.cache_dir)
-    executor = ProcessPoolExecutor(args.workers) if args.workers else None
     bar, tick = progress_bar("sweep")
-    try:
-        with bar:
-            results = sweep(ps, vis, args.N, executor=executor, cache=cache, progress=tick)
-    finally:
-        if executor:
-            executor.shutdown(cancel_futures=True)
+    with executor.grid_executor(args) as pool, bar:
+        results = sweep(ps, vis, args.N, executor=pool, cache=cache, progress=tick)
     failed = failed_points(results)
     if args.json:
         emit_json({"results": results, "regimes": regime_summary(results), "failed": failed})

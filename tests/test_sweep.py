@@ -2,8 +2,6 @@
 
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-import pytest
-
 from verification.cache import Cache
 from verification.sweep import regime_summary, sweep
 
@@ -36,7 +34,7 @@ def test_cache_is_reused(tmp_path):
 
 
 def test_dask_distributed_executor_works_unchanged():
-    distributed = pytest.importorskip("distributed")  # a test dependency: present in CI
+    import distributed  # in the test extra: CI has it, and a missing one fails here
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:

@@ -107,10 +107,11 @@ def _sweep_stage(stages: Stages, plan: dict, executor: Executor) -> list:
 
 
 def collect(quick: bool = False, cache: Cache | None = None, progress: Progress | None = None,
-            workers: int | None = None) -> Bundle:
+            workers: int | None = None, executor: Executor | None = None) -> Bundle:
     """Gather every result of the report; the simulations run in a process pool while the
     symbolic audit runs here.  ``quick``: a small grid at N = 500, needs-numerics undecided.
-    The workers start from a forkserver: a calling script needs an ``if __name__`` guard."""
+    The workers start from a forkserver: a calling script needs an ``if __name__`` guard.
+    ``executor`` (e.g. a dask cluster's, verification/cluster.py) runs them instead."""
     grid = QUICK if quick else FULL
     settings = {"quick": quick, "p": sorted({p for ps in grid["grid"].values() for p in ps}),
                 "v_i": sorted(grid["grid"]), "N": grid["N"], "figure_p": FIG_P,
@@ -120,16 +121,17 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
     with tempfile.TemporaryDirectory(prefix="granaudit-") as tmp:
         scratch = cache or Cache(tmp)  # without a cache, the sweep and verdicts share this
         stages = Stages(cache, progress, scratch)
-        bundle = _collect(stages, grid, settings, quick, workers)
+        bundle = _collect(stages, grid, settings, quick, workers, executor)
     bundle.timings["collect"] = [time.perf_counter() - start, False]
     return bundle
 
 
-def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers) -> Bundle:
+def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
+             executor: Executor | None) -> Bundle:
     scratch = stages.scratch
     # forkserver: workers never fork from this process while its threads hold locks
-    pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
-                               mp_context=multiprocessing.get_context("forkserver"))
+    pool = executor or ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
+                                           mp_context=multiprocessing.get_context("forkserver"))
     try:
         ladder = (50, 100, 200, 400) if quick else (50, 100, 200, 400, 800, 1600, 3200)
         hp = HANKEL_P[::2] if quick else HANKEL_P
@@ -154,7 +156,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers) -
         stages.timings["precision"] = [time.perf_counter() - t0, False]
         stages.tick("precision", 1, 1)
     finally:
-        pool.shutdown(wait=False, cancel_futures=True)
+        if executor is None:  # a caller's executor is the caller's to close
+            pool.shutdown(wait=False, cancel_futures=True)
     return Bundle(settings=settings, audit=doc["audit"], numeric_results=doc["numeric_results"],
                   exponents=formulas, sweep=results,
                   regimes=json_safe(regime_summary(results)), figure12=done["figure12"],

@@ -1,0 +1,73 @@
+"""A dask.distributed cluster as a concurrent.futures Executor, for sweeps beyond one machine.
+
+``cluster_executor(address)`` connects to a running scheduler (``dask scheduler``, with
+``dask worker ADDRESS`` on each machine), refuses a cluster that cannot give the same numbers
+(no workers, or workers on other code: their results would be cached under this code's hash),
+and yields ``Client.get_executor()``, which verification/sweep.py takes unchanged.  dask is an
+optional extra: without it the refusal says how to install it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Iterator
+from concurrent.futures import Executor
+
+from verification.cache import code_version
+
+INSTALL = "pip install -e '.[cluster]' (or: pip install 'dask[distributed]')"
+CONNECT_TIMEOUT_S = 10  # a scheduler that does not answer in 10 s is not there
+WORKERS_TIMEOUT_S = 30  # time for the first worker to join a freshly started scheduler
+
+
+def distributed_module():
+    """dask.distributed, or ValueError (the CLI's exit 2) saying how to install it."""
+    try:
+        import distributed
+    except ImportError:
+        raise ValueError(f"--scheduler needs dask.distributed, which is not installed: "
+                         f"{INSTALL}") from None
+    return distributed
+
+
+def worker_code_version() -> str:
+    """The code hash a worker would cache results under (run on each worker)."""
+    from verification import cache
+
+    return cache.code_version()
+
+
+def check_workers(versions: dict[str, str], address: str) -> None:
+    """Refuse a cluster with no workers or with workers whose code differs from ours."""
+    if not versions:
+        raise ValueError(f"the dask scheduler at {address} has no workers: start one with "
+                         f"`dask worker {address}`")
+    ours = code_version()
+    other = sorted(w for w, v in versions.items() if v != ours)
+    if other:
+        raise ValueError(f"dask workers {', '.join(other)} run other granaudit code than this "
+                         f"one (code version {ours}): install the same checkout on every worker")
+
+
+@contextlib.contextmanager
+def cluster_executor(address: str) -> Iterator[Executor]:
+    """An Executor on the dask scheduler at ``address``; on exit (or Ctrl-C) whatever is
+    still queued is cancelled and the connection closed."""
+    distributed = distributed_module()
+    try:
+        client = distributed.Client(address, timeout=CONNECT_TIMEOUT_S)
+    except (OSError, TimeoutError) as exc:
+        raise ValueError(f"no dask scheduler answers at {address}: {exc}") from None
+    try:
+        try:
+            client.wait_for_workers(1, timeout=WORKERS_TIMEOUT_S)
+        except TimeoutError:
+            check_workers({}, address)
+        check_workers(client.run(worker_code_version), address)
+        executor = client.get_executor()
+        try:
+            yield executor
+        finally:
+            executor.shutdown(wait=False)  # dask's: cancels the futures not yet done
+    finally:
+        client.close()
