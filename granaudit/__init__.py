@@ -1,1 +1,73 @@
-"""granaudit command line: thin presentation over theory, numerics, verification, report."""
+"""granaudit from Python: the functions the command line calls, for a notebook or a script.
+
+    import granaudit as ga
+    scene = ga.Scene(p=1.5, v_i=0.1, N=200)       # what is asked
+    plan = ga.make_plan(scene)                    # the smallest run that answers it, and why
+    traj = ga.simulate(scene)                     # a Trajectory: series, snapshots, energy
+    peaks = ga.leading_peaks(traj)                # A_max, v_max and their times per grain
+    exps = ga.measure_exponents(1.5, 0.1, N=200)  # fitted depth exponents against theory
+    audit = ga.run_audit()                        # every claim's Verdict
+    ga.write_report(ga.collect(quick=True), pathlib.Path("report"))
+
+Each name is the object where it lives (``API`` says where), imported on first use (module
+``__getattr__``), so ``import granaudit`` and ``granaudit --help`` load no numpy.  Results
+are plain dataclasses, or dicts already, whose ``to_dict()`` is the command line's JSON.
+The subcommands (``granaudit.cli``) are the modules of this package.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+
+API = {  # name -> the module it lives in (verification/bundle.py etc.)
+    "Scene": "numerics.scene",
+    "Plan": "numerics.plan", "make_plan": "numerics.plan",
+    "Trajectory": "numerics.trajectory", "simulate": "numerics.trajectory",
+    "NumericalFailure": "numerics.trajectory",
+    "Observables": "verification.observables", "measure": "verification.observables",
+    "leading_peaks": "verification.observables",
+    "PowerLawFit": "verification.fits", "fit_power_law": "verification.fits",
+    "harness_scene": "verification.exponents", "measure_exponents": "verification.exponents",
+    "theory_exponents": "verification.exponents", "reflection_times": "verification.exponents",
+    "sweep": "verification.sweep", "regime_summary": "verification.sweep",
+    "failed_points": "verification.sweep",
+    "cluster_executor": "verification.cluster",
+    "Cache": "verification.cache",
+    "Claim": "theory.claims", "CLAIMS": "theory.claims",
+    "Audit": "theory.audit", "run_audit": "theory.audit", "check_claim": "theory.audit",
+    "Verdict": "theory.verdict",
+    "numeric_results": "verification.verdicts",
+    "Bundle": "verification.bundle", "collect": "verification.bundle",
+    "write_report": "report.document",
+    "cross_check": "verification.lammps_check",
+}
+__all__ = sorted(API)
+
+
+def __getattr__(name: str):
+    """The API's names, imported from their home module on first use."""
+    if name not in API:
+        raise AttributeError(f"module 'granaudit' has no attribute {name!r}")
+    value = getattr(importlib.import_module(API[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(API))
+
+
+class _Package(types.ModuleType):
+    """Keeps ``granaudit.simulate`` and ``granaudit.sweep`` the API's functions when the
+    subcommand modules of the same names are imported (the import system would bind the
+    modules there); those stay in ``sys.modules`` and ``importlib.import_module``."""
+
+    def __setattr__(self, name: str, value) -> None:
+        if name in API and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

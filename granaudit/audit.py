@@ -33,7 +33,7 @@ def run(args) -> int:
                                       progress=tick)
         audit = audit.with_numerics(results)
     if args.json:
-        emit_json(audit.to_json())
+        emit_json(audit.to_dict())
         return 0
     rows = [(v.claim_id, v.verdict, v.summary_line) for v in audit.verdicts]
     emit_table("Hong, Ji & Kim, PRL 82, 3058 (1999): claims and computed verdicts",

@@ -52,6 +52,8 @@ def _terminate(signum, frame):
 
 
 def main(argv: list[str] | None = None) -> int:
+    from concurrent.futures import BrokenExecutor  # a worker process or dask worker lost
+
     from numerics.trajectory import NumericalFailure
 
     argv = sys.argv[1:] if argv is None else list(argv)
@@ -63,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, TypeError) as exc:
         print(f"granaudit {args.command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    except NumericalFailure as exc:
+    except (NumericalFailure, BrokenExecutor) as exc:
         print(f"granaudit {args.command}: failed: {_one_line(exc)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

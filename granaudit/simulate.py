@@ -70,19 +70,8 @@ def save_npz(path: str, traj: Trajectory) -> None:
 
 
 def summary(traj: Trajectory) -> dict:
-    return {
-        "scene": dataclasses.asdict(traj.scene) | {"eta": traj.scene.eta},
-        "plan": traj.plan.to_dict(),
-        "integrator": traj.plan.integrator,
-        "dt": traj.plan.dt,
-        "steps": traj.plan.steps,
-        "force_evals": traj.force_evals,
-        "grain_updates": traj.grain_updates,
-        "wall_s": traj.wall_s,
-        "ns_per_contact_step": traj.ns_per_contact_step,
-        "energy_drift_rel": traj.energy_drift_rel,
-        "peaks": leading_peaks(traj),
-    }
+    """The ``--json`` document: the Trajectory's own and its leading peaks."""
+    return traj.to_dict() | {"peaks": leading_peaks(traj)}
 
 
 def _progress():

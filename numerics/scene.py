@@ -18,7 +18,7 @@ bond *above* grain n; theory/ states and checks that shift.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 P_RANGE = (0.5, 1e6)  # contact exponents supported (the paper's are 1 <= p <= 6)
 V_I_MAX = 1e3  # |v_i|: 1 already opens contacts; beyond 1e3 the chain flies apart
@@ -110,6 +110,10 @@ class Scene:
             if not math.isfinite(t) or t < 0:
                 raise ValueError(f"snapshots must be finite times >= 0, got {t!r}")
         object.__setattr__(self, "snapshots", times)
+
+    def to_dict(self) -> dict:
+        """The scene as the JSON documents give it: every field, and eta."""
+        return asdict(self) | {"eta": self.eta}
 
     @property
     def eta(self) -> float:

@@ -77,6 +77,16 @@ class Trajectory:
         """Wall time per contact per step over all N contacts, as a full-chain loop counts."""
         return 1e9 * self.wall_s / (self.plan.steps * self.scene.N)
 
+    def to_dict(self) -> dict:
+        """Scene, plan and cost: ``granaudit simulate --json`` but its peaks (verification's
+        observables); the recorded series stay in the arrays."""
+        return {"scene": self.scene.to_dict(), "plan": self.plan.to_dict(),
+                "integrator": self.plan.integrator, "dt": self.plan.dt,
+                "steps": self.plan.steps, "force_evals": self.force_evals,
+                "grain_updates": self.grain_updates, "wall_s": self.wall_s,
+                "ns_per_contact_step": self.ns_per_contact_step,
+                "energy_drift_rel": self.energy_drift_rel}
+
 
 def _law_args(law: ContactLaw) -> tuple:
     return (law.kind, law.p, law.m, law.load, law.delta0, law.inv_delta0, law.coef, law.pcoef,

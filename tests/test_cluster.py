@@ -1,9 +1,15 @@
 """A sweep on a dask.distributed cluster (verification/cluster.py, ``--scheduler``): the same
 JSON as the process pool's, timings aside; refusals are one line and exit 2."""
 
+import importlib
 import json
+import os
 import sys
+from concurrent.futures import BrokenExecutor
+from concurrent.futures.process import BrokenProcessPool
+from types import SimpleNamespace
 
+import dask
 import distributed  # the cluster extra is in the test extra: CI has it
 import pytest
 
@@ -96,3 +102,39 @@ def test_report_on_a_cluster_of_processes_writes_the_same_data(tmp_path, capsys)
     for table in set(tables) - {"stage_times.csv"}:
         pair = [(tmp_path / name / "data" / table).read_text() for name in where]
         assert pair[0] == pair[1], table
+
+
+def lose_the_worker():
+    """What dask raises once a task's workers have died ``allowed-failures`` times."""
+    raise distributed.KilledWorker("exponents_job-0", SimpleNamespace(address="tcp://gone:1"), 3)
+
+
+def die():
+    os._exit(1)  # the worker process dies under its task, as when it runs out of memory
+
+
+def test_a_lost_worker_breaks_the_executor_as_a_process_pool_would(address):
+    with pytest.raises(BrokenExecutor, match="lost the run: KilledWorker"), \
+            cluster_executor(address) as executor:
+        executor.submit(lose_the_worker).result()
+
+
+@pytest.mark.slow
+def test_a_worker_process_that_dies_ends_the_run_as_broken():
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                     dashboard_address=":0") as local, \
+            pytest.raises(BrokenExecutor, match="KilledWorker"), \
+            cluster_executor(local.scheduler_address) as executor:
+        executor.submit(die).result()
+
+
+def test_a_broken_executor_is_one_line_and_exit_1(monkeypatch, capsys):
+    def broken(*args, **kwargs):
+        raise BrokenProcessPool("a worker process died")
+
+    # the subcommand module (granaudit.sweep, by name, is the API's function)
+    monkeypatch.setattr(importlib.import_module("granaudit.sweep"), "sweep", broken)
+    assert main(["sweep", *GRID]) == 1
+    err = capsys.readouterr().err  # after the progress bar's (transient) blank line
+    assert err.strip().splitlines() == ["granaudit sweep: failed: a worker process died"]

@@ -56,22 +56,21 @@ class Audit:
                     for v in self.verdicts]
         return Audit(self.claims, verdicts, self.seconds + time.perf_counter() - start)
 
-    def to_json(self, latex: bool = True) -> dict:
-        """The audit as JSON; ``latex``: with each claim's transcription and derivation steps
-        rendered as LaTeX (about a second)."""
+    def to_dict(self, latex: bool = True) -> dict:
+        """The audit as JSON (``granaudit audit --json``); ``latex``: with each claim's
+        transcription and derivation steps rendered as LaTeX (about a second)."""
         by = {c.id: c for c in self.claims}
         rows = []
         for v in self.verdicts:
             claim = by[v.claim_id]
-            row = {"id": v.claim_id, "paper_ref": claim.paper_ref, "quote": claim.quote,
-                   "verdict": v.verdict, "evidence": v.evidence, "correction": v.correction,
-                   "rules": list(v.rules), "dimensions": v.dimensions,
-                   "request": v.request.to_json() if v.request else None}
+            row = {"id": v.claim_id, "paper_ref": claim.paper_ref, "quote": claim.quote}
+            row |= v.to_dict(latex)
             if latex:
                 row["asserted"] = transcription(claim.asserted)
-                row["derivation"] = v.derivation.to_json() if v.derivation else None
             rows.append(row)
         return {"claims": rows, "summary": self.summary, "seconds": round(self.seconds, 2)}
+
+    to_json = to_dict  # its first name, which tests still call; one conversion
 
 
 def check_claim(claim: Claim, claims: dict[str, Claim] | None = None) -> Verdict:

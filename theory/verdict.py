@@ -80,6 +80,17 @@ class Verdict:
 
     SUMMARY_WIDTH = 160
 
+    def to_dict(self, latex: bool = True) -> dict:
+        """The verdict's part of its claim's row in the audit JSON; ``latex``: with the
+        Derivation's steps rendered as LaTeX."""
+        row = {"id": self.claim_id, "verdict": self.verdict, "evidence": self.evidence,
+               "correction": self.correction, "rules": list(self.rules),
+               "dimensions": self.dimensions,
+               "request": self.request.to_json() if self.request else None}
+        if latex:
+            row["derivation"] = self.derivation.to_json() if self.derivation else None
+        return row
+
     @property
     def summary_line(self) -> str:
         """The evidence, cut to ``SUMMARY_WIDTH`` characters at a clause boundary (table)."""

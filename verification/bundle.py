@@ -66,7 +66,7 @@ class Bundle:
     provenance: dict
     timings: dict = field(default_factory=dict)
 
-    def to_json(self) -> dict:
+    def to_dict(self) -> dict:
         return asdict(self)
 
 
@@ -84,7 +84,7 @@ def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lamb
     if decide:
         wait()
         results = numeric_results(audit.requests(), cache=cache)
-    return {"audit": audit.with_numerics(results).to_json(), "numeric_results": results}
+    return {"audit": audit.with_numerics(results).to_dict(), "numeric_results": results}
 
 
 def _sweep_all(plan: dict, executor: Executor, cache: Cache, progress=None) -> list:

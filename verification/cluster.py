@@ -2,16 +2,18 @@
 
 ``cluster_executor(address)`` connects to a running scheduler (``dask scheduler``, with
 ``dask worker ADDRESS`` on each machine), refuses a cluster that cannot give the same numbers
-(no workers, or workers on other code: their results would be cached under this code's hash),
-and yields ``Client.get_executor()``, which verification/sweep.py takes unchanged.  dask is an
-optional extra: without it the refusal says how to install it.
+(no workers, workers that cannot import granaudit, or workers on other code: their results
+would be cached under this code's hash), and yields ``Client.get_executor()``, which
+verification/sweep.py takes unchanged.  A worker lost for good mid-run (dask's KilledWorker)
+ends the run as a BrokenExecutor, as a process pool's lost worker does.  dask is an optional
+extra: without it the refusal says how to install it.
 """
 
 from __future__ import annotations
 
 import contextlib
 from collections.abc import Iterator
-from concurrent.futures import Executor
+from concurrent.futures import BrokenExecutor, Executor
 
 from verification.cache import code_version
 
@@ -37,11 +39,16 @@ def worker_code_version() -> str:
     return cache.code_version()
 
 
-def check_workers(versions: dict[str, str], address: str) -> None:
-    """Refuse a cluster with no workers or with workers whose code differs from ours."""
+def check_workers(versions: dict[str, str | Exception], address: str) -> None:
+    """Refuse a cluster with no workers, workers that cannot import granaudit, or workers
+    whose code differs from ours (``versions``: worker -> code version or its error)."""
     if not versions:
         raise ValueError(f"the dask scheduler at {address} has no workers: start one with "
                          f"`dask worker {address}`")
+    broken = sorted(w for w, v in versions.items() if isinstance(v, Exception))
+    if broken:
+        raise ValueError(f"dask workers {', '.join(broken)} cannot run granaudit "
+                         f"({versions[broken[0]]}): install this checkout on every worker")
     ours = code_version()
     other = sorted(w for w, v in versions.items() if v != ours)
     if other:
@@ -63,10 +70,13 @@ def cluster_executor(address: str) -> Iterator[Executor]:
             client.wait_for_workers(1, timeout=WORKERS_TIMEOUT_S)
         except TimeoutError:
             check_workers({}, address)
-        check_workers(client.run(worker_code_version), address)
+        check_workers(client.run(worker_code_version, on_error="return"), address)
         executor = client.get_executor()
         try:
             yield executor
+        except (distributed.KilledWorker, distributed.comm.CommClosedError) as exc:
+            raise BrokenExecutor(f"the dask cluster at {address} lost the run: "
+                                 f"{type(exc).__name__}: {exc}") from None
         finally:
             executor.shutdown(wait=False)  # dask's: cancels the futures not yet done
     finally:

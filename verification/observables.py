@@ -115,6 +115,14 @@ class Observables:
     def series(self, name: str, reading: str) -> tuple[np.ndarray, np.ndarray]:
         return self.depth[(name, reading)], self.value[(name, reading)]
 
+    def to_dict(self) -> dict:
+        """{observable: {reading: {"h": [...], "value": [...]}}}, JSON-able."""
+        out: dict = {}
+        for (name, reading), h in self.depth.items():
+            out.setdefault(name, {})[reading] = {
+                "h": h.tolist(), "value": self.value[(name, reading)].tolist()}
+        return out
+
 
 def crossing_time(t: np.ndarray, x: np.ndarray, level: float, stop: int) -> float:
     """First time x reaches ``level`` before index ``stop``, linearly interpolated."""
