@@ -7,6 +7,7 @@ symbolic audit runs once.
 
 from __future__ import annotations
 
+from granaudit import executor
 from theory.verdict import STYLES
 
 
@@ -14,6 +15,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--numerics", action="store_true",
                         help="decide the needs-numerics claims by simulation (cached)")
     parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
+    executor.add_arguments(parser)  # where --numerics simulates
 
 
 def run(args) -> int:
@@ -21,6 +23,9 @@ def run(args) -> int:
     from granaudit.output import emit_json, emit_table
     from theory.audit import run_audit
 
+    executor.validate(args)
+    if not args.numerics and (args.workers is not None or args.scheduler is not None):
+        raise ValueError("--workers and --scheduler say where --numerics simulates: add it")
     audit = run_audit()
     if args.numerics:
         from granaudit.sweep import progress_bar
@@ -28,9 +33,9 @@ def run(args) -> int:
         from verification.verdicts import numeric_results
 
         bar, tick = progress_bar("simulating the needs-numerics claims")
-        with bar:
-            results = numeric_results(audit.requests(), cache=Cache(args.cache_dir),
-                                      progress=tick)
+        with executor.grid_executor(args) as pool, bar:
+            results = numeric_results(audit.requests(), executor=pool,
+                                      cache=Cache(args.cache_dir), progress=tick)
         audit = audit.with_numerics(results)
     if args.json:
         emit_json(audit.to_dict())

@@ -1,5 +1,6 @@
 """Where a subcommand's grid runs: ``--workers K`` local processes, or ``--scheduler ADDRESS``
-a dask.distributed cluster (verification/cluster.py); shared by sweep and report."""
+a dask.distributed cluster (verification/cluster.py); shared by sweep, report and
+audit --numerics."""
 
 from __future__ import annotations
 

@@ -85,6 +85,11 @@ def test_workers_and_scheduler_exclude_each_other(capsys):
     assert "exclude each other" in err
 
 
+def test_audit_takes_a_scheduler_only_for_its_numerics(capsys):
+    err = one_line_exit_2(capsys, ["audit", "--scheduler", "tcp://host:8786"])
+    assert "say where --numerics simulates" in err
+
+
 @pytest.mark.slow
 def test_report_on_a_cluster_of_processes_writes_the_same_data(tmp_path, capsys):
     """The report's sweep and jobs on worker processes: every data table as the local pool's
