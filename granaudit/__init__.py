@@ -7,7 +7,7 @@
     peaks = ga.leading_peaks(traj)                # A_max, v_max and their times per grain
     exps = ga.measure_exponents(1.5, 0.1, N=200)  # fitted depth exponents against theory
     audit = ga.run_audit()                        # every claim's Verdict
-    ga.write_report(ga.collect(quick=True), pathlib.Path("report"))
+    ga.write_report(ga.collect(quick=True), "audit-report")  # (README: From Python)
 
 Each name is the object where it lives (``API`` says where), imported on first use (module
 ``__getattr__``), so ``import granaudit`` and ``granaudit --help`` load no numpy.  Results

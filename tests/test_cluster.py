@@ -80,6 +80,11 @@ def test_no_scheduler_at_the_address(monkeypatch, capsys):
     assert "no dask scheduler answers at tcp://127.0.0.1:1" in err
 
 
+def test_a_malformed_address_is_named(capsys):
+    err = one_line_exit_2(capsys, ["sweep", *GRID, "--scheduler", "garbage"])
+    assert "--scheduler 'garbage'" in err and "port" in err
+
+
 def test_workers_and_scheduler_exclude_each_other(capsys):
     err = one_line_exit_2(capsys, ["sweep", *GRID, "--workers", "2", "--scheduler", "x:1"])
     assert "exclude each other" in err

@@ -65,6 +65,8 @@ def cluster_executor(address: str) -> Iterator[Executor]:
         client = distributed.Client(address, timeout=CONNECT_TIMEOUT_S)
     except (OSError, TimeoutError) as exc:
         raise ValueError(f"no dask scheduler answers at {address}: {exc}") from None
+    except ValueError as exc:  # dask's word on a malformed address
+        raise ValueError(f"--scheduler {address!r}: {exc}") from None
     try:
         try:
             client.wait_for_workers(1, timeout=WORKERS_TIMEOUT_S)
