@@ -69,6 +69,8 @@ class Bundle:
     def to_dict(self) -> dict:
         return asdict(self)
 
+    to_json = to_dict  # its first name, which other branches may call; one conversion
+
 
 def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lambda: None) -> dict:
     """The audit's JSON with needs-numerics decided by simulations (when ``decide``).
