@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from granaudit import executor
 from granaudit.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
@@ -20,31 +21,22 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-cache", action="store_true", help="recompute everything")
     parser.add_argument("--cache-dir", default=None, help="cache folder (default: "
                         "$GRANAUDIT_CACHE or ~/.cache/granaudit)")
-    parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    executor.add_arguments(parser)
 
 
 def validated_grid(args) -> list:
     """The depth-fit scenes of the grid, v_i outer (each Scene validates itself)."""
     ps, vis = p_range(args.p), value_list(args.vi, "--vi")
     scenes = [depth_scene(p, v, args.N) for v in vis for p in ps]
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    executor.validate(args)
     return scenes
 
 
 def run(args) -> int:
-    from concurrent.futures import ProcessPoolExecutor
-
     scenes = validated_grid(args)
     cache = None if args.no_cache else Cache(args.cache_dir)
-    executor = ProcessPoolExecutor(args.workers) if args.workers else None
-    try:
-        with ProgressBar() as bar:
-            results = sweep_scenes(scenes, executor=executor, cache=cache,
-                                   progress=bar.stage("sweep"))
-    finally:
-        if executor:
-            executor.shutdown(cancel_futures=True)
+    with executor.grid_executor(args) as pool, ProgressBar() as bar:
+        results = sweep_scenes(scenes, executor=pool, cache=cache, progress=bar.stage("sweep"))
     failed = failed_points(results)
     if args.json:
         emit_json({"results": results, "regimes": regime_summary(results), "failed": failed})
