@@ -7,6 +7,7 @@ symbolic audit runs once.
 
 from __future__ import annotations
 
+from granaudit import executor
 from theory.verdict import STYLES
 
 
@@ -14,6 +15,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--numerics", action="store_true",
                         help="decide the needs-numerics claims by simulation (cached)")
     parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
+    executor.add_arguments(parser)  # where --numerics simulates
 
 
 def run(args) -> int:
@@ -21,18 +23,22 @@ def run(args) -> int:
     from granaudit.output import emit_json, emit_table
     from theory.audit import run_audit
 
+    executor.validate(args)
+    if not args.numerics and (args.workers is not None or args.scheduler is not None):
+        raise ValueError("--workers and --scheduler say where --numerics simulates: add it")
     audit = run_audit()
     if args.numerics:
         from granaudit.progress import ProgressBar
         from verification.cache import Cache
         from verification.verdicts import numeric_results
 
-        with ProgressBar() as bar:
-            results = numeric_results(audit.requests(), cache=Cache(args.cache_dir),
+        with executor.grid_executor(args) as pool, ProgressBar() as bar:
+            results = numeric_results(audit.requests(), executor=pool,
+                                      cache=Cache(args.cache_dir),
                                       progress=bar.stage("simulating the needs-numerics claims"))
         audit = audit.with_numerics(results)
     if args.json:
-        emit_json(audit.to_json())
+        emit_json(audit.to_dict())
         return 0
     rows = [(v.claim_id, v.verdict, v.summary_line) for v in audit.verdicts]
     emit_table("Hong, Ji & Kim, PRL 82, 3058 (1999): claims and computed verdicts",
