@@ -5,21 +5,19 @@
     plan = ga.make_plan(scene)                    # the smallest run that answers it, and why
     traj = ga.simulate(scene)                     # a Trajectory: series, snapshots, energy
     peaks = ga.leading_peaks(traj)                # A_max, v_max and their times per grain
-    exps = ga.measure_exponents(1.5, 0.1, N=200)  # fitted depth exponents against theory
+    exps = ga.measure_exponents(ga.depth_scene(1.5, 0.1, N=200))  # fitted depth exponents
     audit = ga.run_audit()                        # every claim's Verdict
     ga.write_report(ga.collect(quick=True), "audit-report")  # (README: From Python)
 
 Each name is the object where it lives (``API`` says where), imported on first use (module
 ``__getattr__``), so ``import granaudit`` and ``granaudit --help`` load no numpy.  Results
 are plain dataclasses, or dicts already, whose ``to_dict()`` is the command line's JSON.
-The subcommands (``granaudit.cli``) are the modules of this package.
+The subcommands are the modules of granaudit.commands (granaudit/cli.py dispatches).
 """
 
 from __future__ import annotations
 
 import importlib
-import sys
-import types
 
 API = {  # name -> the module it lives in (verification/bundle.py etc.)
     "Scene": "numerics.scene",
@@ -29,7 +27,7 @@ API = {  # name -> the module it lives in (verification/bundle.py etc.)
     "Observables": "verification.observables", "measure": "verification.observables",
     "leading_peaks": "verification.observables",
     "PowerLawFit": "verification.fits", "fit_power_law": "verification.fits",
-    "harness_scene": "verification.exponents", "measure_exponents": "verification.exponents",
+    "depth_scene": "verification.exponents", "measure_exponents": "verification.exponents",
     "theory_exponents": "verification.exponents", "reflection_times": "verification.exponents",
     "sweep": "verification.sweep", "regime_summary": "verification.sweep",
     "failed_points": "verification.sweep",
@@ -57,17 +55,3 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(API))
-
-
-class _Package(types.ModuleType):
-    """Keeps ``granaudit.simulate`` and ``granaudit.sweep`` the API's functions when the
-    subcommand modules of the same names are imported (the import system would bind the
-    modules there); those stay in ``sys.modules`` and ``importlib.import_module``."""
-
-    def __setattr__(self, name: str, value) -> None:
-        if name in API and isinstance(value, types.ModuleType):
-            return
-        super().__setattr__(name, value)
-
-
-sys.modules[__name__].__class__ = _Package

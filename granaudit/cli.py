@@ -1,6 +1,6 @@
 """The ``granaudit`` command: one module per subcommand, dispatched from here.
 
-Each subcommand module ``granaudit/<name>.py`` has ``add_arguments(parser)`` and
+Each subcommand module ``granaudit/commands/<name>.py`` has ``add_arguments(parser)`` and
 ``run(args) -> int``.  Exit codes (design.md): 0 success, 1 a check that ran failed,
 2 bad input (one line on stderr, never a traceback).
 """
@@ -39,7 +39,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     for name, help_text in SUBCOMMANDS.items():
         cmd = sub.add_parser(name, help=help_text, description=help_text)
         if name == command:
-            module = importlib.import_module(f"granaudit.{name.replace('-', '_')}")
+            module = importlib.import_module(f"granaudit.commands.{name.replace('-', '_')}")
             cmd.add_argument("--json", action="store_true", help="print one JSON document")
             module.add_arguments(cmd)
             cmd.set_defaults(_run=module.run)

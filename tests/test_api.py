@@ -18,9 +18,8 @@ README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
 
 
 def test_every_name_is_the_object_where_it_lives():
-    for command in ("simulate", "sweep"):  # subcommand modules of the same names
-        module = importlib.import_module(f"granaudit.{command}")
-        assert module.__name__ == f"granaudit.{command}"
+    for command in ("simulate", "sweep"):  # subcommands named like API functions
+        importlib.import_module(f"granaudit.commands.{command}")
     for name, home in ga.API.items():
         assert getattr(ga, name) is getattr(importlib.import_module(home), name), name
     assert set(ga.API) <= set(dir(ga)) and ga.__all__ == sorted(ga.API)

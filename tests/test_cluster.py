@@ -143,8 +143,8 @@ def test_a_broken_executor_is_one_line_and_exit_1(monkeypatch, capsys):
     def broken(*args, **kwargs):
         raise BrokenProcessPool("a worker process died")
 
-    # the subcommand module (granaudit.sweep, by name, is the API's function)
-    monkeypatch.setattr(importlib.import_module("granaudit.sweep"), "sweep", broken)
+    monkeypatch.setattr(importlib.import_module("granaudit.commands.sweep"), "sweep_scenes",
+                        broken)
     assert main(["sweep", *GRID]) == 1
     err = capsys.readouterr().err  # after the progress bar's (transient) blank line
     assert err.strip().splitlines() == ["granaudit sweep: failed: a worker process died"]

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import sys
 
+from granaudit.commands.simulate import grain_list
 from granaudit.destination import writable_folder
 from granaudit.output import emit_json, emit_table
-from granaudit.simulate import grain_list
 from numerics.lammps_deck import make_deck, write_deck
 from numerics.scene import Scene
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from granaudit import executor
-from granaudit.exponents import _fmt, verdict_style
+from granaudit.commands.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
 from granaudit.ranges import p_range, value_list
