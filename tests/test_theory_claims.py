@@ -118,7 +118,8 @@ MUTATIONS = [
     ("text:overlap", "delta_n", M.Delta0 - (M.z_n - M.z_prev)),
     ("text:continuum-definitions", "mu_h", h ** (1 - p)),
     ("text:string-speed", "c_1", sp.sqrt(M.rho / M.tau_1)),
-    ("text:units-g", "time_s", R("1.0098e-3")),
+    # 1.0098e-3 s is what standard gravity gives, so the mutation is a unit no round g gives
+    ("text:units-g", "time_s", R("1.0300e-3")),
     ("text:grain", "mass", R(1, 10)),
     ("text:weak-impulse", "v_i", R(1, 1000)),
     ("text:fig2-caption", "A_max", R("-0.0900")),
@@ -164,4 +165,6 @@ def test_exponents_follow_the_transcribed_beta_relation():
                                            M.alpha - R(1, 4) + 1 / (4 * p))
     before = check_claim(by_id()["eq15"]).verdict
     after = check_claim(claims["eq15"], claims).verdict
-    assert (before, after) == ("regime-limited", "fails")
+    # as printed: right exponents on p < 3 (lattice dispersion), but by a beta relation that is
+    # not the dominant balance of eq. 12
+    assert (before, after) == ("invalid-derivation", "fails")

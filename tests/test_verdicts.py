@@ -57,8 +57,12 @@ def test_every_needs_numerics_claim_gets_a_computed_verdict(tmp_path):
     claims = audit.to_json(latex=False)["claims"]
     results = verdicts.numeric_results(audit.requests(), cache=Cache(tmp_path))
     audited = audit.with_numerics(results).to_json(latex=False)
-    assert audited["summary"]["needs-numerics"] == 0
+    undecided = {cid for cid, r in results.items() if "undecided" in r}
+    assert audited["summary"]["needs-numerics"] == len(undecided)
     assert {c["id"] for c in claims if c["verdict"] == "needs-numerics"} == set(results)
+    # only the g = 0 comparison may stay open, and it says why
+    kinds = {audit.requests()[cid].kind for cid in undecided}
+    assert kinds <= {"horizontal-chain", "integrator-error"}
 
 
 def test_requests_are_answered_by_kind_not_by_their_numbers():
@@ -72,11 +76,71 @@ def test_requests_are_answered_by_kind_not_by_their_numbers():
     assert not out["holds"]
 
 
-def test_only_a_cause_request_asks_for_linear_twins():
+def test_cause_and_agreement_requests_ask_for_linear_twins():
     fig = request("agreement-up-to", [1.0, 2.0], ["A_max"])
     cause = request("cause-is-nonlinearity", [3.0], ["v_max"], cause="x")
-    assert verdicts._grid({"a": fig}) == {(1.0, 0.1, 2000), (2.0, 0.1, 2000)}
-    assert verdicts._grid({"b": cause}) == {(3.0, 0.1, 2000), (3.0, verdicts.LINEAR_VI, 2000)}
+    deviation = request("deviation-at-large-p", [3.0], ["v_max"])
+    lin = verdicts.LINEAR_VI
+    assert verdicts._grid({"a": fig}) == {(1.0, 0.1, 2000), (2.0, 0.1, 2000), (1.0, lin, 2000),
+                                          (2.0, lin, 2000)}
+    assert verdicts._grid({"b": cause}) == {(3.0, 0.1, 2000), (3.0, lin, 2000)}
+    assert verdicts._grid({"c": deviation}) == {(3.0, 0.1, 2000)}
+
+
+def obs(z, exponent=0.0, theory=0.0, err=0.01):
+    return {"z": z, "exponent": exponent, "theory": theory, "stat_err": err, "sys_err": 0.0}
+
+
+def test_fig3_fit_is_graded_by_the_linear_impulse():
+    req = request("agreement-up-to", [1.0, 2.0], ["v_max"])
+    lin = verdicts.LINEAR_VI
+    res = {(1.0, 0.1): {"observables": {"v_max": obs(0.5)}},
+           (2.0, 0.1): {"observables": {"v_max": obs(-6.6, -0.2134, -0.2083)}},
+           (1.0, lin): {"observables": {"v_max": obs(0.1)}},
+           (2.0, lin): {"observables": {"v_max": obs(-0.9)}}}
+    out = verdicts._fig3_fit(req, res)
+    assert out["verdict"] == "holds-with-tension" and "-0.0051" in out["evidence"]
+    res[(2.0, lin)] = {"observables": {"v_max": obs(-5.0)}}
+    assert verdicts._fig3_fit(req, res)["verdict"] == "fails"
+
+
+def test_impulse_regime_finds_the_run_of_agreeing_impulses():
+    req = NumericRequest("impulse-regime", ("A_max", "v_max"), Scenes((1.5,), 0.1, 2000),
+                         impulses=(1e-4, 1e-2, 1.0, 10.0))
+    z = {1e-4: (0.2, 1.0), 1e-2: (1.0, -1.5), 1.0: (7.0, 2.0), 10.0: (12.0, 3.2)}
+    res = {(1.5, v): fake(*zs) for v, zs in z.items()}
+    out = verdicts._impulse_regime(req, res)
+    assert out["holds"] and "[0.0001, 0.01]" in out["evidence"]
+    assert "A_max leaves first" in out["evidence"]
+    res[(1.5, 1e-2)] = fake(4.0, 0.0)  # no two consecutive impulses agree
+    assert not verdicts._impulse_regime(req, res)["holds"]
+
+
+def test_leading_signal_needs_the_pulse_area_relation():
+    req = request("leading-signal", [1.5], ["A_max", "v_max", "T_max"])
+    res = {(1.5, 0.1): {"observables": {"A_max": obs(0, -0.074), "v_max": obs(0, -0.245),
+                                        "T_max": obs(0, 0.17)}}}
+    assert verdicts._leading_signal(req, res)["holds"]
+    res[(1.5, 0.1)]["observables"]["T_max"] = obs(0, 0.5)
+    assert not verdicts._leading_signal(req, res)["holds"]
+
+
+def test_integrator_error_is_read_from_the_work_precision_study():
+    from theory.request import PaperFit
+
+    req = NumericRequest("integrator-error", ("v_max",), Scenes((1.5,), 0.1, 2000),
+                         paper_fit=PaperFit(-0.25, 1e-4, -0.25, "grain_velocity"))
+    doc = {"studies": [{"method": "gear", "scene": "paper", "points": [
+        {"dt_omega": 0.25, "err_exp": 2e-6}, {"dt_omega": 0.0625, "err_exp": 1e-8}]}]}
+    assert verdicts._integrator_error(req, doc)["holds"]
+    doc["studies"][0]["points"][0]["err_exp"] = 3e-4
+    assert not verdicts._integrator_error(req, doc)["holds"]
+    assert "undecided" in verdicts._integrator_error(req, None)
+
+
+def test_horizontal_chain_stays_undecided_without_a_g0_scene():
+    req = request("horizontal-chain", [1.5], ["v_max"])
+    assert "g = 0" in verdicts._horizontal_chain(req, {})["undecided"]
 
 
 def test_a_request_without_an_answer_is_refused():

@@ -3,7 +3,9 @@
 ``run_audit()`` runs the symbolic checks once; ``Audit.requests()`` lists what the harness must
 answer and ``Audit.with_numerics(results)`` applies its answers without re-running the checks:
 ``{claim_id: {"value": x, "err": e}}`` for a fit request, ``{claim_id: {"holds": bool,
-"evidence": str}}`` for the others.
+"evidence": str}}`` for the others; a graded answer adds ``"verdict"`` (e.g.
+``holds-with-tension``), and ``{"undecided": reason}`` leaves the claim needs-numerics, its
+reason in the evidence.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from dataclasses import dataclass, field
 
 from theory.checks import CHECKS
 from theory.claims import CLAIMS, Claim, by_id
+from theory.findings import findings_json
 from theory.latex import transcription
 from theory.request import NumericRequest
 from theory.simulation import judge_numeric
@@ -65,13 +68,14 @@ class Audit:
             claim = by[v.claim_id]
             row = {"id": v.claim_id, "paper_ref": claim.paper_ref, "quote": claim.quote,
                    "verdict": v.verdict, "evidence": v.evidence, "correction": v.correction,
-                   "rules": list(v.rules), "dimensions": v.dimensions,
+                   "rules": list(v.rules), "dimensions": v.dimensions, "finding": v.finding,
                    "request": v.request.to_json() if v.request else None}
             if latex:
                 row["asserted"] = transcription(claim.asserted)
                 row["derivation"] = v.derivation.to_json() if v.derivation else None
             rows.append(row)
-        return {"claims": rows, "summary": self.summary, "seconds": round(self.seconds, 2)}
+        return {"claims": rows, "summary": self.summary, "seconds": round(self.seconds, 2),
+                "findings": findings_json(self.verdicts)}
 
 
 def check_claim(claim: Claim, claims: dict[str, Claim] | None = None) -> Verdict:
@@ -84,12 +88,16 @@ def check_claim(claim: Claim, claims: dict[str, Claim] | None = None) -> Verdict
 
 
 def _apply_numeric(verdict: Verdict, result: dict) -> Verdict:
+    if "undecided" in result:
+        return dataclasses.replace(verdict, evidence=f"undecided: {result['undecided']}; "
+                                                     f"{verdict.evidence}")
     if "holds" in result:
         ok, ev = bool(result["holds"]), str(result.get("evidence", ""))
     else:
         ok, ev = judge_numeric(verdict.request, result)
-    return dataclasses.replace(verdict, verdict="holds" if ok else "fails",
-                               evidence=f"{ev}; {verdict.evidence}",
+    graded = result.get("verdict") or ("holds" if ok else "fails")
+    return dataclasses.replace(verdict, verdict=graded, evidence=f"{ev}; {verdict.evidence}",
+                               correction=result.get("correction", verdict.correction),
                                rules=verdict.rules + ("compare",))
 
 

@@ -201,6 +201,10 @@ def _claims() -> list[Claim]:
     add(Claim("text:chain-length", "text:simulation",
               r"we choose a vertical chain of $N=2\times10^3$ grains",
               {"N": 2000}, "parameter"))
+    add(Claim("text:gear", "text:simulation",
+              r"As a calculational tool, we use the third-order Gear predictor-corrector "
+              r"algorithm",
+              {"order": 3}, "statement"))
     add(Claim("text:units-g", "text:simulation",
               r"We choose $10^{-5}$m, $2.36\times10^{-5}$kg, and $1.0102\times 10^{-3}$s as the "
               r"units of distance, " "\n" r"mass, and time, respectively. These units gives the "
@@ -219,6 +223,15 @@ def _claims() -> list[Claim]:
     add(Claim("text:weak-impulse", "text:simulation",
               r"we choose a rather weak initial impulse $v_i=0.1$ in our program units",
               {"v_i": R(1, 10)}, "parameter"))
+    add(Claim("text:impulse-regime", "text:simulation",
+              r"There is a regime of " "\n"
+              r"initial impulse in which the signal follows the same power-laws.",
+              {"p": M.HERTZ_P, "v_i": R(1, 10)}, "statement"))
+    add(Claim("text:fig1-correspondence", "text:simulation-results",
+              r"The leading amplitude of displacement " "\n"
+              r"of each signal in Fig. 1(a) corresponds to the leading part of each velocity "
+              r"signal in Fig. 1(b).",
+              {"p": M.HERTZ_P, "v_i": R(1, 10)}, "statement"))
     fits = (("text:fit-displacement", "A_max", r"$A_{max}(h)\propto h^{-0.0835\pm0.0003}$",
              "-0.0835", "0.0003"),
             ("text:fit-grain-velocity", "v_max", r"$v_{max}(h)\propto h^{-0.2500\pm0.0001}$",
@@ -248,6 +261,15 @@ def _claims() -> list[Claim]:
               r"because nonlinearity becomes stronger as $p$ increases and grain velocity "
               r"contains more " "\n" r"nonlinearity than displacement.",
               {"observables": ("v_max",), "p_min": 2, "cause": "nonlinearity"}, "statement"))
+    # --- conclusion -----------------------------------------------------------------------
+    add(Claim("conclusion:dispersive", "text:conclusion",
+              r"the propagating feature in vertical chain is dispersive due to gravity " "\n"
+              r"even though total energy and momentum are conserved.",
+              {"g": 1, "horizontal_g": 0}, "statement"))
+    add(Claim("conclusion:no-soliton", "text:conclusion",
+              r"Therefore, the signal is no longer a soliton which is " "\n"
+              r"the propagating mode in horizontal chain",
+              {"g": 1, "horizontal_g": 0}, "statement"))
     return c
 
 

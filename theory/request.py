@@ -9,7 +9,15 @@ transcription) and the comparison; verification/verdicts.py answers each request
 * ``cause-is-nonlinearity``: the deviation vanishes where the chain is linear (weak impulse);
 * ``exponent-over-p``: an exponent of [HJK eq. 15] [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]
   across p, against the paper's and an alternative derivation (decided symbolically; the
-  request says which simulations would show it).
+  request says which simulations would show it);
+* ``impulse-regime``: the paper's laws hold over a range of impulses (``impulses``, at the
+  scenes' p): where they stop and what takes over;
+* ``integrator-error``: how far the integrator's error moves the fitted exponents, against
+  the paper's smallest quoted error;
+* ``leading-signal``: the leading displacement peak is the leading velocity pulse integrated
+  over its duration (Fig. 1): A_max ~ v_max T_max, in the fitted exponents;
+* ``horizontal-chain``: the chain without gravity (g = 0) carries a solitary wave of constant
+  speed and shape, the vertical one does not (needs a g = 0 scene).
 """
 
 from __future__ import annotations
@@ -17,7 +25,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 KINDS = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",
-         "exponent-over-p")
+         "exponent-over-p", "impulse-regime", "integrator-error", "horizontal-chain",
+         "leading-signal")
 
 
 @dataclass(frozen=True)
@@ -54,6 +63,7 @@ class NumericRequest:
     alternative: str | None = None
     paper_fit: PaperFit | None = None
     cause: str | None = None
+    impulses: tuple[float, ...] = ()  # an impulse-regime request: the v_i to scan
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -65,6 +75,9 @@ class NumericRequest:
             raise ValueError("a fit request is one observable at one p with the paper's fit")
         if self.kind == "cause-is-nonlinearity" and not self.cause:
             raise ValueError("a cause request names the cause")
+        if self.kind == "impulse-regime" and (len(self.impulses) < 2
+                                              or min(self.impulses) <= 0):
+            raise ValueError("an impulse-regime request scans at least two impulses v_i > 0")
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -76,4 +89,5 @@ class NumericRequest:
         return cls(doc["kind"], tuple(doc["observables"]),
                    Scenes(tuple(scenes["p_values"]), scenes["v_i"], scenes["N"]),
                    doc.get("theory", "paper"), doc.get("alternative"),
-                   PaperFit(**fit) if fit else None, doc.get("cause"))
+                   PaperFit(**fit) if fit else None, doc.get("cause"),
+                   tuple(doc.get("impulses", ())))

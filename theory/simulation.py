@@ -18,6 +18,9 @@ R = sp.Rational
 # the audit's samples of the p axis of Fig. 3 (1 to 6): quarter steps up to p = 2, where the
 # paper sees agreement, then the large p where it sees the deviation
 FIG3_P = (1, R(5, 4), R(3, 2), R(7, 4), 2, R(5, 2), 3, 4, 5, 6)
+# the audit's impulse scan at p = 3/2 for "a regime of initial impulse" (v_i from 1e-4 to
+# 10 program units: from the linear chain to a top contact driven far past its static overlap)
+IMPULSE_SCAN = (R(1, 10**4), R(1, 10**3), R(1, 100), R(1, 10), R(3, 10), 1, 3, 10)
 # the samples of p for the exponents of [HJK eq. 15] [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]
 EXPONENT_P = (R(5, 4), R(3, 2), 2, R(5, 2), 4, 6)
 

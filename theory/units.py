@@ -17,6 +17,10 @@ R = sp.Rational
 # International Gravity Formula 1980 (GRS80; H. Moritz, Bull. Geodesique 54, 395 (1980)):
 # normal gravity at sea level, g(phi) = 9.780327 (1 + 0.0053024 sin^2 phi - 0.0000058 sin^2 2phi)
 GRS80 = (R("9.780327"), R("0.0053024"), R("0.0000058"))
+# the g a physicist of 1999 would type: the round 9.8 and 9.81 m/s^2 of textbooks, and the
+# standard gravity 9.80665 m/s^2 (3rd CGPM, 1901); readings of the paper's units, not answers
+ROUND_G = (R("9.8"), R("9.81"), R("9.80665"))
+TIME_DIGITS = 5  # significant digits of the printed time unit, 1.0102e-3 s
 SEOUL_LATITUDE_DEG = R("37.57")  # Seoul, where the paper was written (Seoul National University)
 # densest solid at room conditions: osmium, 22.59 g/cm^3 (CRC Handbook of Chemistry and Physics)
 DENSEST_SOLID = R(22590)
@@ -51,11 +55,28 @@ def gravity(asserted: dict) -> dict:
     phi = sp.Symbol("phi")
     g0, c1, c2 = GRS80
     normal = g0 * (1 + c1 * sp.sin(phi) ** 2 - c2 * sp.sin(2 * phi) ** 2)
-    latitude = sp.nsolve(normal - implied, phi, 0.6) * 180 / sp.pi
     seoul = normal.subs(phi, SEOUL_LATITUDE_DEG * sp.pi / 180)
+    lo, hi = sp.N(normal.subs(phi, 0), 6), sp.N(normal.subs(phi, sp.pi / 2), 6)
+    # a latitude only where some sea-level normal gravity equals the implied g
+    latitude = (sp.N(sp.nsolve(normal - implied, phi, 0.6) * 180 / sp.pi, 4)
+                if lo <= implied <= hi else None)
     return {"g_program": g_prog, "g_implied_SI": implied, "relative_rounding": rounding,
-            "latitude_deg": sp.N(latitude, 4), "normal_g_seoul": sp.N(seoul, 6),
-            "normal_g_range": (sp.N(normal.subs(phi, 0), 6), sp.N(normal.subs(phi, sp.pi / 2), 6))}
+            "latitude_deg": latitude, "normal_g_seoul": sp.N(seoul, 6),
+            "normal_g_range": (lo, hi)}
+
+
+def time_unit_readings(asserted: dict) -> list[dict]:
+    """For each g of ``ROUND_G``: the time unit sqrt(L/g) that makes g = 1, whether it rounds
+    to the printed time unit (half a unit of its last digit), and g in the printed units."""
+    digits = asserted["time_s"]
+    half = R(1, 2) * 10 ** (sp.floor(sp.log(digits, 10)) + 1 - TIME_DIGITS)
+    out = []
+    for g_si in ROUND_G:
+        t = sp.sqrt(asserted["length_m"] / g_si)
+        out.append({"g_SI": g_si, "time_s": t, "rounds": bool(abs(t - digits) <= half),
+                    "g_program": g_si * digits**2 / asserted["length_m"],
+                    "half_unit_s": half})
+    return out
 
 
 def grain_density(asserted_units: dict, asserted_grain: dict) -> dict:

@@ -1,7 +1,11 @@
 """Verdicts: the outcome of checking one claim, always computed, never stored.
 
 Values (issue 3): ``holds``, ``holds-with-correction``, ``fails``, ``regime-limited``,
-``not-checkable`` (a definition or an ansatz), ``needs-numerics`` (the harness decides).
+``not-checkable`` (a definition or an ansatz), ``needs-numerics`` (the harness decides);
+issue 13 grades two more: ``holds-with-tension`` (holds, but a point deviates at the paper's
+impulse and the deviation goes away where the chain is linear) and ``invalid-derivation``
+(the result is right where re-derived another way, but the paper's derivation does not give
+it).
 
 The one home of the shared vocabulary: the claim verdicts with their colours (terminal, report)
 and the fit verdicts (``agrees``, ``tension``, ``disagrees``, ``no-signal``) of a measured
@@ -19,12 +23,14 @@ if TYPE_CHECKING:
     from theory.request import NumericRequest
 
 VERDICTS = (
-    "holds", "holds-with-correction", "fails", "regime-limited", "not-checkable",
-    "needs-numerics",
+    "holds", "holds-with-tension", "holds-with-correction", "invalid-derivation", "fails",
+    "regime-limited", "not-checkable", "needs-numerics",
 )
 
 STYLES = {
     "holds": "green",
+    "holds-with-tension": "green",
+    "invalid-derivation": "dark_orange",
     "holds-with-correction": "yellow",
     "fails": "bold red",
     "regime-limited": "magenta",
@@ -34,6 +40,8 @@ STYLES = {
 # the report's colour per verdict: (LaTeX colour name, HTML hex)
 LATEX_COLOURS = {
     "holds": ("vholds", "1B7F3B"),
+    "holds-with-tension": ("vtension", "5B8C1F"),
+    "invalid-derivation": ("vinvalid", "D35400"),
     "holds-with-correction": ("vcorr", "B8860B"),
     "fails": ("vfails", "C0392B"),
     "regime-limited": ("vregime", "8E44AD"),
@@ -73,10 +81,16 @@ class Verdict:
     dimensions: str = "n/a"
     request: NumericRequest | None = None
     derivation: Derivation | None = None
+    finding: str | None = None  # a finding several claims share (theory/findings.py)
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+        if self.finding is not None:
+            from theory.findings import FINDINGS
+
+            if self.finding not in FINDINGS:
+                raise ValueError(f"unknown finding {self.finding!r}")
 
     SUMMARY_WIDTH = 160
 
@@ -94,12 +108,17 @@ class Verdict:
         return out[:width]
 
 
-def decide(exact: bool, corrected: bool = False, regime: bool = False) -> str:
+def decide(exact: bool, corrected: bool = False, regime: bool = False,
+           derivation_ok: bool = True) -> str:
     """Map the outcome of comparisons to a verdict.
 
     ``exact``: the paper's form equals the re-derived one; ``corrected``: a named correction
-    (index shift, typo, sign) makes it equal; ``regime``: it holds only in a stated regime.
+    (index shift, typo, sign) makes it equal; ``regime``: it holds only in a stated regime;
+    ``derivation_ok``: the paper's own derivation gives the result (else a right result is
+    ``invalid-derivation``, the correction naming any regime where it is not right).
     """
+    if exact and not derivation_ok:
+        return "invalid-derivation"
     if exact and not regime:
         return "holds"
     if exact or (corrected and regime):

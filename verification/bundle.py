@@ -19,6 +19,7 @@ from collections.abc import Callable
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 
+from theory.simulation import IMPULSE_SCAN
 from verification.cache import Cache, json_safe
 from verification.provenance import provenance
 from verification.report_jobs import (
@@ -30,16 +31,19 @@ from verification.report_jobs import (
     spectrum_job,
 )
 from verification.stages import Progress, Stages, background
-from verification.sweep import DEFAULT_P, regime_summary, sweep
+from verification.sweep import DEFAULT_P, DEFAULT_VI, regime_summary, sweep
 
+FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 # The sweep: {v_i: p values}.  v_i = 0.1 is the paper's impulse, on sweep's full p grid;
 # v_i = 1e-3 (linear, verification/verdicts.py's LINEAR_VI) on every second p, which holds the
 # p of the Fig. 3 cause request (theory/checks/simulation.py), and 1.25, 1.75: the verdicts
 # then reuse the sweep.
-FULL = dict(grid={0.1: DEFAULT_P, 1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))},
-            N=2000)
+# Issue 13: the regime map over all four impulses of DEFAULT_VI (1e-2 and 1 on every p) and
+# the impulse scan at p = 3/2 of the "regime of initial impulse" request.
+_SCAN = {float(v): (FIG_P,) for v in IMPULSE_SCAN}
+FULL = dict(grid=_SCAN | {v: DEFAULT_P for v in DEFAULT_VI}
+            | {1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))}, N=2000)
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
-FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
 HANKEL_X = tuple(10.0**k for k in range(-10, 17)) + (2.5e15,)
@@ -70,11 +74,13 @@ class Bundle:
         return asdict(self)
 
 
-def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lambda: None) -> dict:
+def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lambda: None,
+                   precision: Callable[[], dict | None] = lambda: None) -> dict:
     """The audit's JSON with needs-numerics decided by simulations (when ``decide``).
 
     The symbolic audit runs once; ``wait()`` returns once the sweep has filled ``cache`` with
-    the scenes the requests need, and the answers are applied with ``Audit.with_numerics``.
+    the scenes the requests need, ``precision()`` gives the work-precision document, and the
+    answers are applied with ``Audit.with_numerics``.
     """
     from theory.audit import run_audit
     from verification.verdicts import numeric_results
@@ -83,7 +89,7 @@ def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lamb
     results = {}
     if decide:
         wait()
-        results = numeric_results(audit.requests(), cache=cache)
+        results = numeric_results(audit.requests(), cache=cache, precision=precision())
     return {"audit": audit.with_numerics(results).to_json(), "numeric_results": results}
 
 
@@ -143,16 +149,24 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers) -
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}
         swept = background(_sweep_stage, stages, grid, pool)
-        doc = stages.run("audit", lambda: audit_document(scratch, not quick, swept),
+        box: dict = {}
+
+        def precision():  # once, after the sweep (its wall times need a quiet machine)
+            if "doc" not in box:
+                swept()
+                t0 = time.perf_counter()
+                stages.tick("precision", 0, 1)
+                box["doc"] = precision_studies(scratch, quick)
+                stages.timings["precision"] = [time.perf_counter() - t0, False]
+                stages.tick("precision", 1, 1)
+            return box["doc"]
+
+        doc = stages.run("audit", lambda: audit_document(scratch, not quick, swept, precision),
                          quick=quick, N=grid["N"])
         formulas = stages.run("exponents", exponent_formulas, points=THEORY_CURVE_POINTS)
         results = swept()
         done = {name: join() for name, join in later.items()}
-        t0 = time.perf_counter()
-        stages.tick("precision", 0, 1)
-        precision = precision_studies(scratch, quick)
-        stages.timings["precision"] = [time.perf_counter() - t0, False]
-        stages.tick("precision", 1, 1)
+        precision = precision()
     finally:
         pool.shutdown(wait=False, cancel_futures=True)
     return Bundle(settings=settings, audit=doc["audit"], numeric_results=doc["numeric_results"],

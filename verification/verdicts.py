@@ -8,13 +8,28 @@ request is answered by its kind, in the form ``theory.audit.Audit.with_numerics`
   our exponent and its total error (statistical and systematic in quadrature);
 * ``agreement-up-to``: "a very nice fit to the theoretical curves up to p = 2" (Fig. 3) ->
   holds when every listed observable agrees with theory, |z| < Z_BUDGET, at every listed p;
+  holds-with-tension when the points that do not agree at the paper's impulse agree at the
+  linear impulse LINEAR_VI (the law holds; the paper's impulse moves those exponents);
 * ``deviation-at-large-p``: "for large values of p, the deviation from theory occurs
   especially in grain velocity" -> holds when at every listed p the grain velocity deviates
   more than the displacement, |z_v| > |z_A|, and deviates, |z_v| >= Z_BUDGET, at the largest;
 * ``cause-is-nonlinearity``: "this is understandable because nonlinearity becomes stronger as
   p increases" -> a deviation caused by nonlinearity vanishes as v_i -> 0: holds when at the
   weak impulse LINEAR_VI, where the chain is linear, the deviation at the largest p falls
-  below Z_BUDGET (or to less than half of its size at the paper's impulse).
+  below Z_BUDGET (or to less than half of its size at the paper's impulse);
+* ``impulse-regime``: "there is a regime of initial impulse in which the signal follows the
+  same power-laws" -> holds when the impulses at which every observable agrees (|z| <
+  Z_BUDGET) form a run of at least two consecutive scanned impulses; the evidence says where
+  the run ends and which observable leaves first;
+* ``integrator-error``: "the third-order Gear predictor-corrector" -> from the work-precision
+  study (verification/precision.py): holds when the Gear scheme's exponent error at its
+  coarsest studied step is below the paper's smallest quoted error;
+* ``leading-signal``: "the leading amplitude of displacement corresponds to the leading part
+  of each velocity signal" (Fig. 1) -> the displacement is the velocity integrated, so the
+  leading peaks belong to one pulse when A_max ~ v_max T_max: holds when the fitted exponents
+  satisfy e_A = e_v + e_T within Z_BUDGET combined errors;
+* ``horizontal-chain``: needs a g = 0 scene; undecided, with numerics' refusal as the reason,
+  while numerics.scene.Scene refuses g = 0.
 """
 
 from __future__ import annotations
@@ -28,15 +43,24 @@ from verification.sweep import sweep
 LINEAR_VI = 1e-3  # response linear to ~1e-5 here (tests/test_trajectory.py)
 
 
+SWEPT = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",
+         "impulse-regime", "leading-signal")  # the kinds answered from sweeps
+
+
 def _grid(requests: dict[str, NumericRequest]) -> set[tuple[float, float, int]]:
-    """The scenes (p, v_i, N) the requests need; a cause request adds its linear twins."""
+    """The scenes (p, v_i, N) the requests need; a cause or agreement request adds its linear
+    twins, an impulse-regime request its scanned impulses."""
     grid = set()
     for req in requests.values():
+        if req.kind not in SWEPT:
+            continue
         s = req.scenes
         for p in s.p_values:
             grid.add((float(p), float(s.v_i), int(s.N)))
-            if req.kind == "cause-is-nonlinearity":
+            if req.kind in ("cause-is-nonlinearity", "agreement-up-to"):
                 grid.add((float(p), LINEAR_VI, int(s.N)))
+            for v in req.impulses:
+                grid.add((float(p), float(v), int(s.N)))
     return grid
 
 
@@ -50,14 +74,36 @@ def _fit(req: NumericRequest, results) -> dict:
     return {"value": o["exponent"], "err": math.hypot(o["stat_err"], o["sys_err"])}
 
 
+def _obs(results, p, v_i, name) -> dict:
+    return results[(p, v_i)]["observables"][name]
+
+
 def _fig3_fit(req: NumericRequest, results) -> dict:
-    rows = [(p, name, _z(results, p, req.scenes.v_i, name))
+    """Agreement up to the largest listed p, graded by the impulse dependence."""
+    v_i = req.scenes.v_i
+    rows = [(p, name, _z(results, p, v_i, name))
             for p in req.scenes.p_values for name in req.observables]
     bad = [r for r in rows if not abs(r[2]) < Z_BUDGET]
     worst = max(rows, key=lambda r: abs(r[2]) if math.isfinite(r[2]) else math.inf)
-    return {"holds": not bad, "evidence": (
-        f"|z| < {Z_BUDGET:g} at {len(rows) - len(bad)}/{len(rows)} (p, observable) points; "
-        f"worst {worst[1]} at p = {worst[0]:g}, z = {worst[2]:+.1f}")}
+    ev = (f"z = (ours - paper's formula)/(our total error): |z| < {Z_BUDGET:g} at "
+          f"{len(rows) - len(bad)}/{len(rows)} (p, observable) points at v_i = {v_i:g}; "
+          f"worst {worst[1]} at p = {worst[0]:g}, z = {worst[2]:+.1f}")
+    if not bad:
+        return {"holds": True, "evidence": ev}
+    linear = {(p, name): _z(results, p, LINEAR_VI, name) for p, name, _ in bad
+              if (p, LINEAR_VI) in results}
+    recovered = len(linear) == len(bad) and all(abs(z) < Z_BUDGET for z in linear.values())
+    moved = ", ".join(
+        f"{name} at p = {p:g}: z = {z:+.1f}, exponent off by "
+        f"{_obs(results, p, v_i, name)['exponent'] - _obs(results, p, v_i, name)['theory']:+.4f}"
+        f" (z = {linear[(p, name)]:+.1f} at v_i = {LINEAR_VI:g})" if (p, name) in linear else
+        f"{name} at p = {p:g}: z = {z:+.1f} (no run at v_i = {LINEAR_VI:g})"
+        for p, name, z in bad)
+    return {"holds": recovered, "verdict": "holds-with-tension" if recovered else "fails",
+            "evidence": f"{ev}; {moved}; " + (
+                "every point in tension agrees at the linear impulse: the law holds, the "
+                "paper's impulse moves these exponents" if recovered else
+                "the deviation does not go away at the linear impulse")}
 
 
 def _fig3_deviation(req: NumericRequest, results) -> dict:
@@ -83,14 +129,90 @@ def _fig3_cause(req: NumericRequest, results) -> dict:
         + f"; the deviation {'vanishes' if holds else 'persists'} without nonlinearity")}
 
 
+def _impulse_regime(req: NumericRequest, results) -> dict:
+    """The run of scanned impulses at which every observable follows the paper's laws."""
+    p = req.scenes.p_values[0]
+    vis = sorted(req.impulses)
+    worst = {}
+    for v in vis:
+        zs = {name: _z(results, p, v, name) for name in req.observables}
+        worst[v] = max(zs.items(), key=lambda kv: abs(kv[1]) if math.isfinite(kv[1])
+                       else math.inf)
+    ok = [abs(worst[v][1]) < Z_BUDGET for v in vis]
+    runs, start = [], None
+    for i, good in enumerate(ok + [False]):
+        if good and start is None:
+            start = i
+        elif not good and start is not None:
+            runs.append((start, i - 1))
+            start = None
+    longest = max(runs, key=lambda r: r[1] - r[0], default=None)
+    holds = longest is not None and longest[1] > longest[0]
+    ev = f"p = {p:g}, worst |z| (ours vs the paper's formula) per v_i: " + ", ".join(
+        f"{v:g}: {worst[v][0]} {worst[v][1]:+.1f}" for v in vis)
+    if holds:
+        lo, hi = vis[longest[0]], vis[longest[1]]
+        above = [v for v in vis if v > hi]
+        ev += (f"; all four laws hold (|z| < {Z_BUDGET:g}) for v_i in [{lo:g}, {hi:g}]"
+               + (f"; above it {worst[above[0]][0]} leaves first (z = "
+                  f"{worst[above[0]][1]:+.1f} at v_i = {above[0]:g})" if above else ""))
+    return {"holds": holds, "evidence": ev}
+
+
+def _leading_signal(req: NumericRequest, results) -> dict:
+    """e_A = e_v + e_T in the fitted exponents: A_max is the leading velocity pulse's area."""
+    p, v_i = req.scenes.p_values[0], req.scenes.v_i
+    o = {name: _obs(results, p, v_i, name) for name in ("A_max", "v_max", "T_max")}
+    gap = o["A_max"]["exponent"] - o["v_max"]["exponent"] - o["T_max"]["exponent"]
+    err = math.sqrt(sum(x["stat_err"] ** 2 + x["sys_err"] ** 2 for x in o.values()))
+    z = gap / err if err > 0 else math.inf
+    return {"holds": abs(z) < Z_BUDGET, "evidence": (
+        f"p = {p:g}, v_i = {v_i:g}: e_A - (e_v + e_T) = {o['A_max']['exponent']:.4f} - "
+        f"({o['v_max']['exponent']:.4f} + {o['T_max']['exponent']:.4f}) = {gap:+.4f} "
+        f"+- {err:.4f} (z = {z:+.1f})")}
+
+
+def _integrator_error(req: NumericRequest, precision: dict | None) -> dict:
+    """The Gear scheme's exponent error in the work-precision study against the paper's."""
+    if not precision or not precision.get("studies"):
+        return {"undecided": "no work-precision study in this run (granaudit precision)"}
+    smallest = req.paper_fit.err if req.paper_fit else None
+    points = [(pt["dt_omega"], pt["err_exp"], r["scene"]) for r in precision["studies"]
+              if r["method"] == "gear" for pt in r["points"]
+              if pt.get("err_exp") is not None and not pt.get("failed")]
+    if not points or smallest is None:
+        return {"undecided": "the work-precision study has no Gear runs"}
+    coarsest = max(p[0] for p in points)
+    worst = max(p[1] for p in points if p[0] == coarsest)
+    return {"holds": worst < smallest, "evidence": (
+        f"Gear (4 values, corrector 1/6, 5/6, 1, 1/3) in the work-precision study: largest "
+        f"exponent error {worst:.1e} at its coarsest step dt omega_max = {coarsest:.3g} "
+        f"(scenes {', '.join(sorted({p[2] for p in points}))}), against the paper's smallest "
+        f"quoted error {smallest:g}")}
+
+
+def _horizontal_chain(req: NumericRequest, results) -> dict:
+    from numerics.scene import Scene
+
+    try:
+        Scene(p=req.scenes.p_values[0], g=0.0)
+    except ValueError as exc:
+        return {"undecided": f"no g = 0 scene on this branch ({exc})"}
+    return {"undecided": "a g = 0 scene exists but no answer is wired for it yet"}
+
+
 ANSWERS = {"fit": _fit, "agreement-up-to": _fig3_fit, "deviation-at-large-p": _fig3_deviation,
-           "cause-is-nonlinearity": _fig3_cause}
+           "cause-is-nonlinearity": _fig3_cause, "impulse-regime": _impulse_regime,
+           "horizontal-chain": _horizontal_chain, "leading-signal": _leading_signal}
+NEEDS_PRECISION = {"integrator-error": _integrator_error}
 
 
 def numeric_results(requests: dict[str, NumericRequest], executor=None, cache=None,
-                    progress=None) -> dict:
-    """{claim id: answer} for the requests of an audit (``Audit.requests()``), by kind."""
-    unanswerable = {cid: r.kind for cid, r in requests.items() if r.kind not in ANSWERS}
+                    progress=None, precision: dict | None = None) -> dict:
+    """{claim id: answer} for the requests of an audit (``Audit.requests()``), by kind;
+    ``precision``: the work-precision document, for the integrator request."""
+    known = ANSWERS.keys() | NEEDS_PRECISION.keys()
+    unanswerable = {cid: r.kind for cid, r in requests.items() if r.kind not in known}
     if unanswerable:
         raise ValueError(f"no answer for requests of kind {unanswerable}")
     grid = sorted(_grid(requests))
@@ -100,4 +222,5 @@ def numeric_results(requests: dict[str, NumericRequest], executor=None, cache=No
             ps = sorted(g[0] for g in grid if g[1:] == (v_i, N))
             for r in sweep(ps, (v_i,), N, executor=executor, cache=cache, progress=progress):
                 results[(r["scene"]["p"], v_i)] = r
-    return {cid: ANSWERS[req.kind](req, results) for cid, req in requests.items()}
+    return {cid: ANSWERS[req.kind](req, results) if req.kind in ANSWERS
+            else NEEDS_PRECISION[req.kind](req, precision) for cid, req in requests.items()}

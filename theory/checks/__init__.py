@@ -9,6 +9,7 @@ section of the paper; ``CHECKS`` (claim id -> check) is the single entry point.
 
 from theory.checks import (  # noqa: F401  (each module registers its checks)
     bessel,
+    conclusion,
     continuum,
     exponent_algebra,
     introduction,

@@ -94,10 +94,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
     beta_ok = balance(claims["text:beta-relation"].asserted["beta"]).holds
     if not algebra_ok or domain.is_empty:
         outcome = "fails"
-    elif domain == M.P_DOMAIN:  # right everywhere: as derived, or after a corrected derivation
-        outcome = decide(beta_ok, corrected=True)
-    else:
-        outcome = decide(True, regime=True)
+    else:  # right on ``domain``; "invalid-derivation" where the paper's algebra cannot give it
+        outcome = decide(True, regime=domain != M.P_DOMAIN, derivation_ok=beta_ok)
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
           f"lattice-dispersion re-derivation agrees on p in {interval(domain)}")
@@ -105,7 +103,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
         f"re-derived (lattice dispersion) for p in {interval(domain)} only; "
         f"{_elsewhere(asserted, name)}")
     return verdict(c, outcome, ev, corr, ("solve a linear system", "power counting"),
-                   request=request, derivation=exponent_story(name, claims))
+                   request=request, derivation=exponent_story(name, claims),
+                   finding=None if beta_ok else "exponent-algebra")
 
 
 @check("eq12")
@@ -167,7 +166,7 @@ def _wavenumber(c, claims):
     inv_ok, _ = check_relation(1 / c.asserted["k"], M.k)
     return verdict(c, decide(ok, corrected=inv_ok), f"k h must be dimensionless: [k] vs [1/L]: "
                    f"{ev}", None if ok else f"k(h) = {sp.sstr(1 / c.asserted['k'])}",
-                   ("dimensional analysis",), ev)
+                   ("dimensional analysis",), ev, finding=None if ok else "exponent-algebra")
 
 
 @check("text:beta-relation")
@@ -187,7 +186,8 @@ def _beta(c, claims):
     return verdict(c, decide(b.holds), ev, None if b.holds else
                    f"dominant balance: beta = {fmt(relation)}; the exponents need a second, "
                    "independent argument (e.g. lattice dispersion)",
-                   ("power counting", "dimensional analysis"), derivation=d)
+                   ("power counting", "dimensional analysis"), derivation=d,
+                   finding=None if b.holds else "exponent-algebra")
 
 
 @check("text:alpha-relation")

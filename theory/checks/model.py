@@ -62,7 +62,8 @@ def _eq2(c, claims):
     corr = None if ok_free else ("sum over l = 1..n-1 (overlaps of the contacts above grain n); "
                                  "psi_n = z_n - z_n(rest)")
     return verdict(c, decide(ok_free, corrected=ok_fix), ev, corr, ("equilibrium", "substitute"),
-                   dims(M.z(n), psi), derivation=free)
+                   dims(M.z(n), psi), derivation=free,
+                   finding=None if ok_free else "contact-indexing")
 
 
 @check("text:change-of-variable")
@@ -98,7 +99,8 @@ def _eq3(c, claims):
     return verdict(c, decide(ok_free, corrected=ok_eq3 and ratio == 1), ev, corr,
                    ("substitute", "expand to first order", "limit"),
                    dims(M.m * M.psi_ddot, c.asserted["rhs"]),
-                   derivation=chain.part(len(chain.steps) - 2))
+                   derivation=chain.part(len(chain.steps) - 2),
+                   finding=None if ok_free else "contact-indexing")
 
 
 @check("text:mu_n")

@@ -17,7 +17,7 @@ def check(*claim_ids: str):
 
 
 def verdict(claim, outcome, evidence, correction=None, rules=(), dims="n/a", request=None,
-            derivation=None) -> Verdict:
-    """The Verdict on ``claim`` with its evidence, request and derivation."""
+            derivation=None, finding=None) -> Verdict:
+    """The Verdict on ``claim`` with its evidence, request, derivation and shared finding."""
     return Verdict(claim.id, outcome, evidence, correction, tuple(rules), dims, request,
-                   derivation)
+                   derivation, finding)

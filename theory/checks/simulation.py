@@ -12,14 +12,21 @@ from theory.derivation import Derivation
 from theory.exponents import exponent as _exp
 from theory.exponents import lattice_dispersion_exponents, paper_exponents
 from theory.linearization import force_constant
-from theory.request import NumericRequest
-from theory.simulation import FIG3_P, fit_request, half_unit, scenes, z_score
-from theory.units import grain_density, gravity, implied_modulus, impulse_strength
+from theory.request import NumericRequest, PaperFit
+from theory.simulation import FIG3_P, IMPULSE_SCAN, fit_request, half_unit, scenes, z_score
+from theory.units import (
+    grain_density,
+    gravity,
+    implied_modulus,
+    impulse_strength,
+    time_unit_readings,
+)
 from theory.verdict import Z_AGREE, decide
 
 p, n = M.p, M.n
 # "<<" of [HJK eq. 4] read as: strain at most a tenth of the static overlap
 WEAK_RATIO = sp.Rational(1, 10)
+OBS_ALL = ("A_max", "v_max", "T_max", "N_lead")
 FITS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
         "text:fit-wavelength")
 
@@ -46,20 +53,27 @@ def _chain_length(c, claims):
 
 @check("text:units-g")
 def _units_g(c, claims):
+    readings = time_unit_readings(c.asserted)
+    matched = [r for r in readings if r["rounds"]]
     gr = gravity(c.asserted)
-    dev = abs(gr["g_program"] - c.asserted["g"])
-    exact = dev <= gr["relative_rounding"]
     lo, hi = gr["normal_g_range"]
-    plausible = lo <= gr["g_implied_SI"] <= hi
-    return verdict(c, decide(exact, corrected=plausible), f"9.80665 m/s^2 in these units is "
-                   f"{sp.N(gr['g_program'], 6)} (|g-1| = {sp.N(dev, 2)} vs rounding "
-                   f"{sp.N(gr['relative_rounding'], 2)}); g = 1 exactly for "
-                   f"{sp.N(gr['g_implied_SI'], 6)} m/s^2, the normal gravity at latitude "
-                   f"{gr['latitude_deg']} deg (GRS80; Seoul "
-                   f"37.57 N: {gr['normal_g_seoul']})",
-                   None if exact else f"g = 1 holds for local g = "
-                   f"{sp.N(gr['g_implied_SI'], 5)} m/s^2; with standard gravity g = "
-                   f"{sp.N(gr['g_program'], 5)}", ("unit conversion",))
+    local = not matched and lo <= gr["g_implied_SI"] <= hi
+    ev = "; ".join(f"g = {float(r['g_SI']):g} m/s^2: sqrt(L/g) = {float(r['time_s']):.6e} s "
+                   f"{'rounds' if r['rounds'] else 'does not round'} to the printed "
+                   f"{float(c.asserted['time_s']):.4e} s (g = {sp.N(r['g_program'], 7)} in "
+                   "these units)" for r in readings)
+    where = (f"the normal gravity at latitude {gr['latitude_deg']} deg" if gr["latitude_deg"]
+             else "no sea-level normal gravity")
+    ev += (f"; g = 1 exactly for {sp.N(gr['g_implied_SI'], 6)} m/s^2, {where} (GRS80; Seoul "
+           f"37.57 N: {gr['normal_g_seoul']})")
+    d = Derivation("time unit for g = 1")
+    for r in readings:
+        d.add("unit conversion", ["text:units-g"], sp.Eq(sp.Symbol("t_0"), sp.N(r["time_s"], 7)),
+              f"sqrt(L/g) for g = {sp.N(r['g_SI'], 6)} m/s^2")
+    return verdict(c, decide(bool(matched), corrected=local), ev,
+                   None if matched or not local else
+                   f"g = 1 holds for local g = {sp.N(gr['g_implied_SI'], 5)} m/s^2 only",
+                   ("unit conversion",), derivation=d)
 
 
 @check("text:grain")
@@ -203,3 +217,53 @@ def _fig3_cause(c, claims):
     return verdict(c, "needs-numerics", "a deviation caused by nonlinearity must vanish as "
                    "v_i -> 0, where eq. 1 is linear to first order; decided by simulating the "
                    "same p at a weak impulse (harness)", rules=("compare",), request=req)
+
+
+def _smallest_fit(claims) -> PaperFit:
+    """The paper's fitted exponent with the smallest quoted error (the finest it claims)."""
+    a = min((claims[cid].asserted for cid in FITS), key=lambda a: a["err"])
+    theory, _ = z_score(a["observable"], a["value"], a["err"], a["p"])
+    return PaperFit(float(a["value"]), float(a["err"]), float(theory),
+                    a["observable"])
+
+
+@check("text:gear")
+def _gear(c, claims):
+    """Gear's predictor-corrector for x'' = f (Allen & Tildesley 1987, sect. 3.2.2): "order"
+    q keeps x and its first q derivatives, q + 1 values."""
+    q = c.asserted["order"]
+    req = NumericRequest("integrator-error", ("v_max",), scenes(claims, (M.HERTZ_P,)),
+                         paper_fit=_smallest_fit(claims))
+    return verdict(c, "needs-numerics", f"order {q} in Allen & Tildesley's sense: the "
+                   f"position and its first {q} derivatives, {q + 1} values; for second-order "
+                   "equations their corrector coefficients (app. E) are 1/6, 5/6, 1, 1/3 at 4 "
+                   "values, granaudit's integrator 'gear'; the work-precision study says how "
+                   "far its error moves the exponents", rules=("compare",), request=req)
+
+
+@check("text:impulse-regime")
+def _impulse_regime(c, claims):
+    req = NumericRequest("impulse-regime", tuple(OBS_ALL), scenes(claims, (c.asserted["p"],)),
+                         impulses=tuple(float(v) for v in IMPULSE_SCAN))
+    inside = min(IMPULSE_SCAN) <= c.asserted["v_i"] <= max(IMPULSE_SCAN)
+    return verdict(c, "needs-numerics", f"decided by an impulse scan at p = "
+                   f"{sp.nsimplify(c.asserted['p'])}: v_i = "
+                   + ", ".join(f"{float(v):g}" for v in IMPULSE_SCAN)
+                   + f" (the paper's v_i = {float(c.asserted['v_i']):g} "
+                   f"{'inside' if inside else 'outside'} the scan)", rules=("compare",),
+                   request=req)
+
+
+@check("text:fig1-correspondence")
+def _fig1(c, claims):
+    """A_max is the leading velocity pulse integrated over its duration: A ~ v T."""
+    relation = sp.Eq(sp.Symbol("e_A"), sp.Symbol("e_v") + sp.Symbol("e_T"))
+    d = Derivation.single("leading pulse", "integrate", ["text:fig1-correspondence"], relation,
+                          "u(t) is the integral of v: the leading displacement peak is the "
+                          "leading velocity pulse times its duration")
+    req = NumericRequest("leading-signal", ("A_max", "v_max", "T_max"),
+                         scenes(claims, (c.asserted["p"],)))
+    return verdict(c, "needs-numerics", "the displacement is the time integral of the "
+                   "velocity, so the leading displacement peak belongs to the leading velocity "
+                   "pulse when A_max ~ v_max T_max along the chain; decided by the fitted "
+                   "exponents (harness)", rules=("integrate",), request=req, derivation=d)
