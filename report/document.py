@@ -28,6 +28,7 @@ DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
 VERDICT_COLORS = {verdict: name for verdict, (name, _) in LATEX_COLOURS.items()}
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
 LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
+QUIET = ("holds", "not-checkable", "needs-numerics")  # no finding: holds, or nothing to judge
 FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
               "text:fit-wavelength")
 
@@ -73,10 +74,18 @@ def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
 
 
 def claim_rows(bundle) -> list[dict]:
-    """The claims with their quotes as LaTeX and their derivations, in the paper's order."""
-    rows = []
+    """The claims with their quotes as LaTeX and their derivations, in the paper's order; a
+    derivation several claims share is shown with the first and referenced by the others."""
+    rows, shown = [], {}
     for i, c in enumerate(bundle.audit["claims"], start=1):
-        steps = (c["derivation"] or {}).get("steps", [])
+        derivation = c["derivation"] or {}
+        steps = derivation.get("steps", [])
+        name = derivation.get("name")
+        detailed = c["verdict"] != "holds"
+        shared = shown.get(name) if name and detailed else None
+        if name and detailed and shared is None:
+            shown[name] = i
+        steps = [] if shared else steps
         math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
         rows.append({
             "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
@@ -87,9 +96,17 @@ def claim_rows(bundle) -> list[dict]:
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
             "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
-            "sentence": _sentence(c),
+            "sentence": _sentence(c), "detailed": detailed, "derivation_name": name,
+            "shared_with": shared, "finding": c.get("finding"),
         })
     return rows
+
+
+def finding_groups(bundle, claims: list[dict]) -> list[dict]:
+    """Each shared finding once, with the claims that show it (theory/findings.py)."""
+    by_id = {c["id"]: c for c in claims}
+    return [dict(f, rows=[by_id[cid] for cid in f["claims"]])
+            for f in bundle.audit.get("findings", [])]
 
 
 def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:
@@ -241,8 +258,6 @@ def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
                "impulses the paper's claims need.")
     out.append("The paper's own data are not available: its figures are compared through the "
                "numbers quoted in its text, not point by point.")
-    if not tex:
-        out.append("No TeX installation was found: audit.pdf was not built here.")
     return out
 
 
@@ -294,8 +309,13 @@ def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
 def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times: dict) -> dict:
     claims = claim_rows(bundle)
     return {
-        "title": title, "subtitle": DEFAULT_TITLE, "bundle": bundle, "claims": claims,
-        "findings": [c for c in claims if c["verdict"] != "holds"],
+        "title": title, "subtitle": "" if title == DEFAULT_TITLE else DEFAULT_TITLE,
+        "bundle": bundle, "claims": claims,
+        "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
+        "open": [c for c in claims if c["verdict"] in QUIET[1:]],
+        "groups": finding_groups(bundle, claims),
+        "holding": [c for c in claims if not c["detailed"]],
+        "depth": getattr(bundle, "depth", None),
         "counts": _verdict_counts(bundle), "total": len(claims),
         "figs": figs, "exponent_rows": exponent_rows(bundle), "wp": wp, "wp_note": wp_note,
         "prov": bundle.provenance, "timings": _timing_rows(bundle, extra_times),

@@ -56,4 +56,13 @@ def test_scene_numbers_come_from_the_transcription():
     assert {r.scenes.N for r in requests.values()} == {777}
     fig3 = {r.scenes.v_i for cid, r in requests.items() if cid.startswith("text:fig3")}
     assert fig3 == {0.05}
-    assert {r.kind for r in requests.values()} == set(KINDS) - {"exponent-over-p"}
+    assert {r.kind for r in requests.values()} == {"fit", "agreement-up-to",
+                                                   "deviation-at-large-p",
+                                                   "cause-is-nonlinearity"}
+
+
+def test_every_kind_but_the_symbolic_one_is_asked_by_some_claim():
+    from theory.audit import run_audit
+
+    asked = {r.kind for r in run_audit().requests().values()}
+    assert asked == set(KINDS) - {"exponent-over-p"}

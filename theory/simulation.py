@@ -62,5 +62,6 @@ def judge_numeric(request: NumericRequest, result: dict) -> tuple[bool, str]:
     value, err = float(result["value"]), float(result.get("err", 0.0))
     sigma = (err**2 + paper.err ** 2) ** 0.5
     z = (value - paper.value) / sigma if sigma > 0 else float("inf")
-    return abs(z) <= Z_AGREE, (f"harness {value:.4f}±{err:.4f} vs paper "
-                               f"{paper.value}±{paper.err}: z={z:+.2f}")
+    return abs(z) <= Z_AGREE, (f"ours {value:.4f}±{err:.4f} vs paper's fit "
+                               f"{paper.value}±{paper.err}: z (ours vs paper's fit, combined "
+                               f"errors) = {z:+.2f}")

@@ -145,8 +145,8 @@ def _fit(c, claims):
     digits = int(-sp.floor(sp.log(a["err"], 10)))  # as quoted: the error's last decimal
     return verdict(c, "needs-numerics", f"theory at p=3/2: {sp.sstr(theory)} = "
                    f"{sp.N(theory, 4)}, paper's fit {float(a['value']):.{digits}f}±"
-                   f"{float(a['err']):.{digits}f}: z = {sp.N(z, 3)}; the harness must reproduce "
-                   "the fit", rules=("statistics",),
+                   f"{float(a['err']):.{digits}f}: z (paper's fit vs formula, paper's error) = "
+                   f"{sp.N(z, 3)}; the harness must reproduce the fit", rules=("statistics",),
                    request=fit_request(a, claims["text:chain-length"].asserted["N"]))
 
 
