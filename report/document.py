@@ -19,7 +19,16 @@ from dataclasses import dataclass, field
 
 from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
-from report.latex import Tex, escape, is_math, paper_math, paper_text, render
+from report.latex import (
+    Tex,
+    escape,
+    first_clauses,
+    is_math,
+    paper_math,
+    paper_text,
+    parts_tex,
+    render,
+)
 from theory.verdict import LATEX_COLOURS
 from verification.cache import write_atomic
 
@@ -73,6 +82,12 @@ def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
     return lines + ([line] if line else [])
 
 
+def _tex_or_text(c: dict, key: str) -> Tex:
+    """Evidence or correction with its formulas typeset (theory/latex.markup's parts)."""
+    parts = c.get(f"{key}_parts")
+    return parts_tex(parts) if parts else escape(c.get(key) or "")
+
+
 def claim_rows(bundle) -> list[dict]:
     """The claims with their quotes as LaTeX and their derivations, in the paper's order; a
     derivation several claims share is shown with the first and referenced by the others."""
@@ -96,7 +111,12 @@ def claim_rows(bundle) -> list[dict]:
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
             "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
-            "sentence": _sentence(c), "detailed": detailed, "derivation_name": name,
+            "sentence": _sentence(c), "detailed": detailed,
+            "evidence_tex": _tex_or_text(c, "evidence"),
+            "correction_tex": _tex_or_text(c, "correction"),
+            "sentence_tex": first_clauses(c.get("correction_parts") or c.get("evidence_parts")
+                                          or [["text", _sentence(c)]], EVIDENCE_SENTENCE),
+            "derivation_name": name,
             "shared_with": shared, "finding": c.get("finding"),
         })
     return rows
@@ -148,7 +168,9 @@ def exponent_rows(bundle) -> list[dict]:
                      "stat": ours.get("stat_err"), "sys": ours.get("sys_err"),
                      "z": ours.get("z"), "verdict": ours.get("verdict", "n/a"),
                      "claim_verdict": f["verdict"],
-                     "numeric": bundle.numeric_results.get(f["claim"])})
+                     "numeric": bundle.numeric_results.get(f["claim"]),
+                     "paper_style": ours.get("paper_style_err"),
+                     "breakdown": ours.get("sys_breakdown") or {}})
     return rows
 
 
@@ -164,6 +186,12 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                             [[r["observable"], r["name"], r["theory"], r["paper_value"],
                               r["paper_err"], r["ours"], r["stat"], r["sys"], r["z"],
                               r["verdict"]] for r in exps])
+    parts = ("fit_range", "reading", "dt", "N", "resolution")
+    systematic = F.write_csv(folder, "systematic_errors",
+                             ["observable", "regression_err", "stat_err", *parts, "sys_err"],
+                             [[r["observable"], r["paper_style"], r["stat"],
+                               *(r["breakdown"].get(k) for k in parts), r["sys"]]
+                              for r in exps])
     counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims"],
                          list(bundle.audit["summary"].items()))
     orders = F.write_csv(folder, "spectrum_orders",
@@ -175,7 +203,7 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                          _min_digits(bundle.hankel))
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
-    return [verdicts, exponents, counts, orders, digits, times]
+    return [verdicts, exponents, systematic, counts, orders, digits, times]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -314,6 +342,9 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
         "open": [c for c in claims if c["verdict"] in QUIET[1:]],
         "groups": finding_groups(bundle, claims),
+        "v": {c["id"]: c for c in claims}, "defs": bundle.definitions,
+        "fits_hold": all(c["verdict"] == "holds" for c in claims if c["id"] in FIT_CLAIMS),
+        "regime_claims": bundle.regime_claims, "colour_of": VERDICT_COLORS,
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
         "counts": _verdict_counts(bundle), "total": len(claims),

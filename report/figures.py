@@ -146,10 +146,12 @@ def leading_peaks(data: dict, fits: dict, paper: dict, folder: pathlib.Path) -> 
 # --- Fig. 3 and the regime map --------------------------------------------------------------
 
 def _by_vi(sweep: list) -> dict:
+    """The sweep by impulse, only impulses swept over p (the impulse scan's single-p
+    points are the impulse-regime claim's, not Fig. 3's)."""
     out: dict = {}
     for r in sweep:
         out.setdefault(r["scene"]["v_i"], []).append(r)
-    return out
+    return {v: rs for v, rs in out.items() if len(rs) > 1}
 
 
 def exponents_vs_p(sweep: list, theory: dict, paper_fits: dict, folder: pathlib.Path) -> Figure:
@@ -159,9 +161,11 @@ def exponents_vs_p(sweep: list, theory: dict, paper_fits: dict, folder: pathlib.
     groups = _by_vi(sweep)
     for ax, name in zip(axes.flat, OBSERVABLES, strict=True):
         cp = theory["curve_p"]
-        ax.plot(cp, theory["curves"][name]["paper"], "k-", lw=1, label="paper's formula")
-        ax.plot(cp, theory["curves"][name]["lattice-dispersion"], "k:", lw=1.2,
-                label="lattice dispersion")
+        ax.plot(cp, theory["curves"][name]["paper"], "k-", lw=1, label="paper's formula",
+                zorder=2)
+        # dashed and coloured on top: visible where it coincides with the paper's formula
+        ax.plot(cp, theory["curves"][name]["lattice-dispersion"], color="#d62728",
+                ls=(0, (2, 2)), lw=1.6, label="lattice dispersion", zorder=3)
         for k, (v_i, results) in enumerate(sorted(groups.items())):
             ps = [r["scene"]["p"] for r in results]
             o = [r["observables"][name] for r in results]
@@ -192,31 +196,42 @@ def _num(x) -> float:
     return float("nan") if x is None else float(x)
 
 
+REGIME_ROWS = (("paper", "", "^", 0.18), ("lattice dispersion", "_lattice_dispersion", "v",
+                                          -0.18))  # theory, z suffix, marker, row offset
+
+
 def regime_map(sweep: list, folder: pathlib.Path) -> Figure:
-    """Where each law holds: verdict of measured against the paper's exponent per (p, v_i)."""
-    fig, axes = plt.subplots(2, 2, figsize=(6.6, 3.8), sharex=True, sharey=True,
+    """Where each law holds: the fit verdict of each measured exponent against the paper's
+    formula (upper marker) and the lattice-dispersion exponent (lower) per (p, v_i)."""
+    fig, axes = plt.subplots(2, 2, figsize=(6.6, 4.4), sharex=True, sharey=True,
                              layout="constrained")
-    vis = sorted({r["scene"]["v_i"] for r in sweep})
+    swept = [r for rs in _by_vi(sweep).values() for r in rs]
+    vis = sorted({r["scene"]["v_i"] for r in swept})
     rows = []
     for ax, name in zip(axes.flat, OBSERVABLES, strict=True):
-        ps = [r["scene"]["p"] for r in sweep]
-        vs = [r["scene"]["v_i"] for r in sweep]
-        verdicts = [r["observables"][name]["verdict"] for r in sweep]
-        ax.scatter(ps, [vis.index(v) for v in vs], marker="s", s=60,
-                   c=[VERDICT_COLORS.get(v, "#000000") for v in verdicts])
-        rows += [[p, v, name, r["observables"][name].get("z"), verdict]
-                 for p, v, r, verdict in zip(ps, vs, sweep, verdicts, strict=True)]
+        ps = [r["scene"]["p"] for r in swept]
+        ys = [vis.index(r["scene"]["v_i"]) for r in swept]
+        for _, suffix, marker, dy in REGIME_ROWS:
+            verdicts = [r["observables"][name].get(f"verdict{suffix}") for r in swept]
+            ax.scatter(ps, [y + dy for y in ys], marker=marker, s=30,
+                       c=[VERDICT_COLORS.get(v, "#000000") for v in verdicts])
+        rows += [[r["scene"]["p"], r["scene"]["v_i"], name, o.get("z"), o.get("verdict"),
+                  o.get("z_lattice_dispersion"), o.get("verdict_lattice_dispersion")]
+                 for r in swept for o in (r["observables"][name],)]
         ax.set_yticks(range(len(vis)), [f"{v:g}" for v in vis])
         ax.set_ylim(-0.7, len(vis) - 0.3)
         ax.set_title(LABELS[name])
     for ax in axes[:, 0]:
-        ax.set_ylabel("v_i")
+        ax.set_ylabel("impulse v_i (program units)")
     for ax in axes[1]:
         ax.set_xlabel("contact exponent p")
     handles = [plt.Line2D([], [], marker="s", ls="", color=c, label=k)
                for k, c in VERDICT_COLORS.items()]
-    fig.legend(handles=handles, loc="outside upper center", ncol=4)
-    header = ["p", "v_i", "observable", "z", "verdict"]
+    handles += [plt.Line2D([], [], marker=m, ls="", color="k", label=f"vs {t}")
+                for t, _, m, _ in REGIME_ROWS]
+    fig.legend(handles=handles, loc="outside upper center", ncol=3)
+    header = ["p", "v_i", "observable", "z_paper", "verdict_paper", "z_lattice_dispersion",
+              "verdict_lattice_dispersion"]
     return _finish(fig, folder, STEMS["regime_map"], header, rows)
 
 

@@ -158,3 +158,27 @@ def paper_text(quote: str) -> Tex:
     if tex.count("$") % 2:
         tex = tex + "$" if tex.startswith("$") else "$" + tex
     return Tex(tex)
+
+
+def parts_tex(parts: list) -> Tex:
+    """Evidence split by theory/latex.markup as LaTeX: text escaped, formulas as inline math."""
+    return Tex("".join(f"${chunk}$" if kind == "math" else escape(chunk)
+                       for kind, chunk in parts))
+
+
+def first_clauses(parts: list, width: int) -> Tex:
+    """The first clauses ("; "-separated) of split evidence, at most ``width`` characters of
+    text and formulas (the first clause always), as LaTeX."""
+    out, used = [], 0
+    for kind, chunk in parts:
+        if kind == "math":
+            out.append([kind, chunk])
+            used += len(chunk) // 3  # a formula typesets shorter than its source
+            continue
+        pieces = chunk.split("; ")
+        for i, piece in enumerate(pieces):
+            if i and (used + len(piece) > width):
+                return parts_tex(out)
+            out.append(["text", ("; " if i else "") + piece])
+            used += len(piece)
+    return parts_tex(out)

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from theory.checks import CHECKS
 from theory.claims import CLAIMS, Claim, by_id
 from theory.findings import findings_json
-from theory.latex import transcription
+from theory.latex import markup, transcription
 from theory.request import NumericRequest
 from theory.simulation import judge_numeric
 from theory.verdict import VERDICTS, Verdict
@@ -71,6 +71,8 @@ class Audit:
                    "rules": list(v.rules), "dimensions": v.dimensions, "finding": v.finding,
                    "request": v.request.to_json() if v.request else None}
             if latex:
+                row["evidence_parts"] = markup(v.evidence)
+                row["correction_parts"] = markup(v.correction)
                 row["asserted"] = transcription(claim.asserted)
                 row["derivation"] = v.derivation.to_json() if v.derivation else None
             rows.append(row)

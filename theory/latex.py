@@ -43,3 +43,38 @@ def transcription(asserted: dict) -> list[dict]:
     """A claim's ``asserted`` as [{"key", "latex"}], its words and flags left out."""
     return [{"key": k, "latex": to_latex(v)} for k, v in asserted.items()
             if not isinstance(v, (str, bool, tuple))]
+
+
+# Formulas that appear in evidence as text (sympy's str form), with their LaTeX: a check that
+# writes a formula into its evidence registers it, and ``markup`` splits evidence into text and
+# math parts so that the report typesets every formula from sympy's LaTeX.
+_FORMULAS: dict[str, str] = {}
+MIN_FORMULA = 3  # shorter str forms (a digit, "p") are left as text: they occur in words
+
+
+def register(text: str, latex: str) -> str:
+    """Remember ``text`` (a formula's str form in evidence) as ``latex``; returns ``text``."""
+    if len(text) >= MIN_FORMULA and not text.replace(".", "").lstrip("-").isdigit():
+        _FORMULAS[text] = latex
+    return text
+
+
+def markup(text: str | None) -> list[list[str]]:
+    """``text`` as [["text", ...], ["math", latex], ...]: registered formulas, longest first."""
+    if not text:
+        return []
+    parts: list[list[str]] = [["text", text]]
+    for formula in sorted(_FORMULAS, key=len, reverse=True):
+        out = []
+        for kind, chunk in parts:
+            if kind != "text" or formula not in chunk:
+                out.append([kind, chunk])
+                continue
+            pieces = chunk.split(formula)
+            for i, piece in enumerate(pieces):
+                if piece:
+                    out.append(["text", piece])
+                if i < len(pieces) - 1:
+                    out.append(["math", _FORMULAS[formula]])
+        parts = out
+    return parts

@@ -22,8 +22,10 @@ from dataclasses import asdict, dataclass, field
 from theory.simulation import IMPULSE_SCAN
 from verification.cache import Cache, json_safe
 from verification.provenance import provenance
+from verification.regimes import map_against_claims, regime_runs
 from verification.report_jobs import (
     THEORY_CURVE_POINTS,
+    definitions,
     exponent_formulas,
     figure12_job,
     hankel_job,
@@ -31,7 +33,7 @@ from verification.report_jobs import (
     spectrum_job,
 )
 from verification.stages import Progress, Stages, background
-from verification.sweep import DEFAULT_P, DEFAULT_VI, regime_summary, sweep
+from verification.sweep import DEFAULT_P, DEFAULT_VI, sweep
 
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 # The sweep: {v_i: p values}.  v_i = 0.1 is the paper's impulse, on sweep's full p grid;
@@ -41,7 +43,7 @@ FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 # Issue 13: the regime map over all four impulses of DEFAULT_VI (1e-2 and 1 on every p) and
 # the impulse scan at p = 3/2 of the "regime of initial impulse" request.
 _SCAN = {float(v): (FIG_P,) for v in IMPULSE_SCAN}
-FULL = dict(grid=_SCAN | {v: DEFAULT_P for v in DEFAULT_VI}
+FULL = dict(grid=_SCAN | {v: DEFAULT_P[::2] for v in DEFAULT_VI} | {0.1: DEFAULT_P}
             | {1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))}, N=2000)
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
@@ -69,6 +71,9 @@ class Bundle:
     precision: dict | None
     provenance: dict
     timings: dict = field(default_factory=dict)
+    regime_claims: list = field(default_factory=list)  # verification/regimes.py
+    definitions: dict = field(default_factory=dict)  # the observables' and errors' numbers
+    depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -171,6 +176,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers) -
         pool.shutdown(wait=False, cancel_futures=True)
     return Bundle(settings=settings, audit=doc["audit"], numeric_results=doc["numeric_results"],
                   exponents=formulas, sweep=results,
-                  regimes=json_safe(regime_summary(results)), figure12=done["figure12"],
+                  regimes=json_safe(regime_runs(results)),
+                  regime_claims=json_safe(map_against_claims(results, doc["audit"])),
+                  definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings), timings=stages.timings)

@@ -16,6 +16,20 @@ THEORY_CURVE_POINTS = 101
 PRECISION_REPEAT = 2  # granaudit precision's default: its cached document is reused
 
 
+def definitions() -> dict:
+    """The numbers that define the observables, their readings and the systematic error, as
+    verification/observables.py and verification/exponents.py use them (for the report's
+    text)."""
+    from verification import exponents as E
+    from verification import observables as O
+
+    return {"arrival_fraction": O.ARRIVAL_FRACTION,
+            "readings": {k: list(v) for k, v in O.READINGS.items()},
+            "fit_range": list(E.FIT_RANGE), "range_variants": [list(r) for r in E.RANGE_VARIANTS],
+            "dt_factor": E.DT_FACTOR, "n_factor": E.N_FACTOR, "snapshots": E.SNAPSHOTS,
+            "deepest": E.DEEPEST, "integrator": E.INTEGRATOR, "dt_omega": E.DT_OMEGA}
+
+
 def exponent_formulas() -> dict:
     """The six exponents (paper's, lattice dispersion) as LaTeX, and curves over p for Fig. 3."""
     import sympy as sp

@@ -99,11 +99,11 @@ def _fig3_fit(req: NumericRequest, results) -> dict:
         f" (z = {linear[(p, name)]:+.1f} at v_i = {LINEAR_VI:g})" if (p, name) in linear else
         f"{name} at p = {p:g}: z = {z:+.1f} (no run at v_i = {LINEAR_VI:g})"
         for p, name, z in bad)
+    words = ("every point in tension agrees at the linear impulse: the law holds, the paper's "
+             "impulse moves these exponents" if recovered else
+             "the deviation does not go away at the linear impulse")
     return {"holds": recovered, "verdict": "holds-with-tension" if recovered else "fails",
-            "evidence": f"{ev}; {moved}; " + (
-                "every point in tension agrees at the linear impulse: the law holds, the "
-                "paper's impulse moves these exponents" if recovered else
-                "the deviation does not go away at the linear impulse")}
+            "evidence": f"{words}; {ev}; {moved}"}
 
 
 def _fig3_deviation(req: NumericRequest, results) -> dict:
@@ -124,9 +124,9 @@ def _fig3_cause(req: NumericRequest, results) -> dict:
     top = ps[-1]
     holds = abs(weak[top]) < Z_BUDGET or abs(weak[top]) < 0.5 * abs(strong[top])
     return {"holds": holds, "evidence": (
-        f"{name} z at v_i = {req.scenes.v_i:g} / at v_i = {LINEAR_VI:g} (linear): "
-        + ", ".join(f"p={p:g}: {strong[p]:+.1f}/{weak[p]:+.1f}" for p in ps)
-        + f"; the deviation {'vanishes' if holds else 'persists'} without nonlinearity")}
+        f"the deviation {'vanishes' if holds else 'persists'} without nonlinearity; {name} z "
+        f"at v_i = {req.scenes.v_i:g} / at v_i = {LINEAR_VI:g} (linear): "
+        + ", ".join(f"p={p:g}: {strong[p]:+.1f}/{weak[p]:+.1f}" for p in ps))}
 
 
 def _impulse_regime(req: NumericRequest, results) -> dict:
@@ -153,9 +153,10 @@ def _impulse_regime(req: NumericRequest, results) -> dict:
     if holds:
         lo, hi = vis[longest[0]], vis[longest[1]]
         above = [v for v in vis if v > hi]
-        ev += (f"; all four laws hold (|z| < {Z_BUDGET:g}) for v_i in [{lo:g}, {hi:g}]"
-               + (f"; above it {worst[above[0]][0]} leaves first (z = "
-                  f"{worst[above[0]][1]:+.1f} at v_i = {above[0]:g})" if above else ""))
+        ev = (f"all four laws hold (|z| < {Z_BUDGET:g}) for v_i in [{lo:g}, {hi:g}]"
+              + (f"; above it {worst[above[0]][0]} leaves first (z = "
+                 f"{worst[above[0]][1]:+.1f} at v_i = {above[0]:g})" if above else "")
+              + f"; {ev}")
     return {"holds": holds, "evidence": ev}
 
 

@@ -10,7 +10,7 @@ import sympy as sp
 from theory import model as M
 from theory.asymptotics import asymptotic_mode, group_velocity, hankel_rule_error
 from theory.bessel import bessel_residual, eq6_coefficients, match_bessel, parse_cylinder
-from theory.checks.comparison import argument_dims, dims, fmt, same
+from theory.checks.comparison import agree, argument_dims, dims, fmt, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, exponent_of, simplify_positive, vanishes
 from theory.exponents import exponent, mode_chain
@@ -83,7 +83,8 @@ def _gamma(c, claims):
     ok1 = same(c.asserted["gamma"].subs(M.xi, v["xi"]), v["gamma"])
     ok2 = same(c.asserted["gamma_p"], v["gamma"])
     return verdict(c, decide(ok1 and ok2), f"gamma from 2 gamma - 2 = exponent of the u "
-                   f"coefficient: {fmt(v['gamma'])}; 1/2 + xi: {ok1}; (1 + 1/p)/2: {ok2}",
+                   f"coefficient: {fmt(v['gamma'])}; 1/2 + xi {agree(ok1)}; (1 + 1/p)/2 "
+                   f"{agree(ok2)}",
                    rules=("match to Bessel's equation",), derivation=d)
 
 
@@ -105,7 +106,7 @@ def _nu(c, claims):
     ok1 = same(c.asserted["nu"].subs({M.xi: v["xi"], M.gamma: v["gamma"]}), v["nu"])
     ok2 = same(c.asserted["nu_p"], v["nu"])
     return verdict(c, decide(ok1 and ok2), f"no 1/h^2 term: xi^2 = nu^2 gamma^2, nu = "
-                   f"{fmt(v['nu'])}; xi/gamma: {ok1}; 1/(1+p): {ok2}",
+                   f"{fmt(v['nu'])}; xi/gamma {agree(ok1)}; 1/(1+p) {agree(ok2)}",
                    rules=("match to Bessel's equation",), derivation=d)
 
 
@@ -145,7 +146,7 @@ def _eq10(c, claims):
     ok1 = same(c.asserted["exponent_xi_gamma"], sym)
     ok2 = same(c.asserted["exponent"], mode.amplitude_exponent)
     return verdict(c, decide(ok1 and ok2), f"envelope exponent h d log|u|/dh = {fmt(sym)} "
-                   f"({ok1}); with xi, gamma: {fmt(mode.amplitude_exponent)} ({ok2})",
+                   f"({agree(ok1)}); with xi, gamma: {fmt(mode.amplitude_exponent)} ({agree(ok2)})",
                    rules=("asymptotic expansion", "power counting"), derivation=mode.part(2))
 
 

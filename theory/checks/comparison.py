@@ -8,6 +8,7 @@ import sympy as sp
 from theory import model as M
 from theory.derivation import vanishes
 from theory.dimensions import DimensionError, check_relation, dimension_of, format_dimension
+from theory.latex import register, to_latex
 
 SHORT_OPS = 30  # factor a rational function of p for the evidence only when it is this small
 
@@ -17,12 +18,17 @@ def same(a, b) -> bool:
     return vanishes(sp.sympify(a) - sp.sympify(b))[0]
 
 
+def agree(ok: bool) -> str:
+    """A comparison's outcome in words (never Python's True/False in evidence)."""
+    return "agrees" if ok else "differs"
+
+
 def fmt(e) -> str:
     """A short text form: a small rational function of p factored."""
     e = sp.powsimp(sp.sympify(e), force=True)
     only_p = e.free_symbols <= {M.p}
-    return sp.sstr(sp.factor(e) if only_p and e.is_rational_function()
-                   and sp.count_ops(e) < SHORT_OPS else e)
+    e = sp.factor(e) if only_p and e.is_rational_function() and sp.count_ops(e) < SHORT_OPS else e
+    return register(sp.sstr(e), to_latex(e))
 
 
 def dims(lhs, rhs, functions=None) -> str:
@@ -42,6 +48,7 @@ def argument_dims(expr, what: str = "arguments of exp and H dimensionless") -> s
 def interval(s: sp.Set) -> str:
     """An interval as [a, b) etc."""
     if isinstance(s, sp.Interval):
-        return (f"{'(' if s.left_open else '['}{s.start}, {s.end}"
+        text = (f"{'(' if s.left_open else '['}{s.start}, {s.end}"
                 f"{')' if s.right_open else ']'}")
-    return sp.sstr(s)
+        return register(text, sp.latex(s))
+    return register(sp.sstr(s), sp.latex(s))

@@ -6,7 +6,7 @@ import sympy as sp
 
 from theory import model as M
 from theory.bessel import eq6_coefficients, normal_mode
-from theory.checks.comparison import argument_dims, dims, fmt, same
+from theory.checks.comparison import agree, argument_dims, dims, fmt, same
 from theory.checks.registry import check, verdict
 from theory.continuum import asserted_psi_tt, continuum_limit, string_speed
 from theory.derivation import Derivation, vanishes
@@ -43,8 +43,9 @@ def _continuum_defs(c, claims):
     rho_dim = check_relation(d["rho"], M.rho)[0]
     tau_dim = check_relation(d["tau_1"], M.tau_1)[0]
     ok = profile_ok and rho_dim and tau_dim
-    return verdict(c, decide(ok), f"mu_n = mu_1 a^(1/p-1) mu(n a): {profile_ok}; rho is "
-                   f"mass/length: {rho_dim}; tau_1 is a force: {tau_dim}",
+    return verdict(c, decide(ok), f"mu_n = mu_1 a^(1/p-1) mu(n a) {agree(profile_ok)} with "
+                   f"the linearized force constant; rho is {'' if rho_dim else 'not '}a "
+                   f"mass/length; tau_1 is {'' if tau_dim else 'not '}a force",
                    rules=("substitute", "dimensional analysis"),
                    dims="consistent" if rho_dim and tau_dim else "inconsistent")
 

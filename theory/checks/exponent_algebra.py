@@ -28,6 +28,7 @@ from theory.grain_velocity import (
     power_counting,
     solve_exponents,
 )
+from theory.latex import register, to_latex
 from theory.lattice_dispersion import agreement_domain, pieces
 from theory.linearization import force_constant
 from theory.request import NumericRequest
@@ -54,7 +55,8 @@ def _domain(asserted, name):
 
 def _elsewhere(asserted: sp.Expr, name: str) -> str:
     """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
-    return "; ".join(f"p in {interval(region)}: h^({fmt(expr)})"
+    return "; ".join(f"p in {interval(region)}: "
+                     + register(f"h^({fmt(expr)})", f"h^{{{to_latex(expr)}}}")
                      for expr, region in pieces(lattice_dispersion_exponents()[name])
                      if not region.is_empty and not same(expr, asserted))
 
@@ -127,8 +129,13 @@ def _eq12(c, claims):
           "right side with the profile mu(h) of the text")
     d.add("continuum limit", ["eq3", "eq5"], cont.result, "psi_tt from the continuum limit")
     d.add("compare", ["eq5", "eq12"], const, "the factor between them, set to 1 by the paper")
-    return verdict(c, decide(ok), f"eq. 5 with v = psi_t is eq. 12 times {fmt(const)}, "
+    # a dropped dimensional factor is a correction, not "holds" beside inconsistent dimensions
+    return verdict(c, decide(ok and consistent, corrected=ok and restored),
+                   f"eq. 5 with v = psi_t is eq. 12 times {fmt(const)}, "
                    f"{'a constant' if const_ok else 'not constant'} (set to 1 by the paper)",
+                   None if consistent or not restored else
+                   f"dv/dt = {fmt(const)} d/dh[mu(h) d psi/dh]: the factor carries the "
+                   "dimensions (units where it is 1)",
                    rules=("substitute",),
                    dims=f"{dim_ev}; with the dropped factor: "
                         f"{'consistent' if restored else 'inconsistent'}", derivation=d)
@@ -154,7 +161,8 @@ def _eq14(c, claims):
     kind = "a phase" if phase_ok else "a real factor, not a phase"
     d = Derivation.single("phase of the ansatz of eq. 14", "compare", ["eq14"],
                           sp.exp(coeff * M.phi), "the factor phi enters by: exp(i phi) for a phase")
-    return verdict(c, "not-checkable", "ansatz; the phase difference phi enters as "
+    return verdict(c, "not-checkable" if phase_ok else "holds-with-correction",
+                   "ansatz; the phase difference phi enters as "
                    f"exp({sp.sstr(coeff)}*phi), {kind}",
                    None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",),
                    derivation=d)
