@@ -236,12 +236,25 @@ def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple
         return [], "report/work_precision.py is missing: the diagrams could not be drawn."
     data = _work_precision_csv(bundle.precision, folder)
     figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
-             "csv": data.get(p.stem, "")}
+             "csv": data.get(p.stem, ""),
+             "best": _best_per_method(bundle.precision, p.stem.removeprefix("work_precision_"))}
             for p in map(pathlib.Path, written) if p.suffix == ".pdf"]
     note = ("" if not bundle.precision.get("quick") else
             "These diagrams come from the quick study (granaudit precision --quick); run "
             "granaudit precision once and the report shows the full study.")
     return figs, note
+
+
+def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
+    """(method, smallest exponent error, its wall time) per method of one study scene."""
+    out = []
+    for r in doc.get("studies", []):
+        pts = [pt for pt in r["points"] if r["scene"] == scene and not pt.get("failed")
+               and pt.get("err_exp") is not None]
+        if pts:
+            best = min(pts, key=lambda pt: pt["err_exp"])
+            out.append((r["method"], best["err_exp"], best["wall_s"]))
+    return out
 
 
 POINT_FIELDS = ("knob", "dt", "dt_omega", "rtol", "wall_s", "force_evals", "err_traj",
@@ -344,7 +357,8 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "groups": finding_groups(bundle, claims),
         "v": {c["id"]: c for c in claims}, "defs": bundle.definitions,
         "fits_hold": all(c["verdict"] == "holds" for c in claims if c["id"] in FIT_CLAIMS),
-        "regime_claims": bundle.regime_claims, "colour_of": VERDICT_COLORS,
+        "regime_claims": bundle.regime_claims, "beyond": bundle.regime_beyond,
+        "colour_of": VERDICT_COLORS,
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
         "counts": _verdict_counts(bundle), "total": len(claims),

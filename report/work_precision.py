@@ -32,6 +32,13 @@ def _save(fig, folder: pathlib.Path, stem: str) -> list[pathlib.Path]:
     return paths
 
 
+def scene_words() -> dict[str, str]:
+    """The study scenes of verification/precision.py in its own words (for the titles)."""
+    from verification.precision import SCENES
+
+    return {s.name: s.why for s in SCENES}
+
+
 def _integrator_figure(plt, rows: list[dict], scene: str):
     fig, axes = plt.subplots(1, len(ERRORS), figsize=(4.2 * len(ERRORS), 3.8), sharey=True)
     for ax, (key, label) in zip(axes, ERRORS, strict=True):
@@ -44,7 +51,8 @@ def _integrator_figure(plt, rows: list[dict], scene: str):
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("wall time [s]")
     axes[0].legend(fontsize=8)
-    fig.suptitle(f"work-precision, scene {scene!r} (reference: pefrl, fine step)")
+    words = scene_words().get(scene, scene)
+    fig.suptitle(f"work-precision: {words} (reference: pefrl, fine step)")
     return fig
 
 

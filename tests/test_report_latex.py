@@ -114,3 +114,13 @@ def test_round_trip_through_pdflatex(tmp_path_factory, strings):
 
     for i, s in enumerate(strings):
         assert flat(f"Q{i}:{s}") in flat(text), (s, text)
+
+
+def test_evidence_parts_escape_text_and_keep_math():
+    from report.latex import first_clauses, parts_tex
+
+    parts = [["text", r"a \input{x} & b; second"], ["math", r"\frac{1}{p}"],
+             ["text", "; third clause that is long"]]
+    tex = parts_tex(parts)
+    assert r"\input{x}" not in tex and r"$\frac{1}{p}$" in tex
+    assert "third" not in first_clauses(parts, 12) and "a " in first_clauses(parts, 12)

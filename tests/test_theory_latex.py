@@ -31,3 +31,14 @@ def test_derivation_json_and_parts():
         {"rule": "differentiate", "inputs": ["eq1"], "latex": "p^{2}", "note": "a note"}]}
     assert d.part(1) is d.part(1)  # one object per slice: shared by the claims that use it
     assert d.part(1).name == "demo, step 2" and d.part(0).name == "demo, steps 1-2"
+
+
+def test_markup_typesets_registered_formulas_only():
+    from theory.latex import markup, register
+
+    register("(p - 7)/(9*p)", r"\frac{p - 7}{9 p}")
+    register("12", "12")  # a bare number stays text
+    parts = markup("exponent (p - 7)/(9*p) at 12 grains")
+    assert parts == [["text", "exponent "], ["math", r"\frac{p - 7}{9 p}"],
+                     ["text", " at 12 grains"]]
+    assert markup(None) == []

@@ -31,3 +31,13 @@ def test_hertz_formula_for_equal_spheres():
 def test_modulus_order_of_magnitude():
     mod = implied_modulus(UNITS, GRAIN, C["text:elastic-constant"].asserted["eta"])
     assert 1e9 < float(mod["E_plane_if_diameter"]) < 1e11
+
+
+def test_the_g_of_1999_gives_the_printed_time_unit():
+    from theory.units import time_unit_readings
+
+    rounds = {float(r["g_SI"]): r["rounds"] for r in time_unit_readings(UNITS)}
+    # sqrt(1e-5/9.8) = 1.0101525e-3 s rounds to 1.0102e-3; 9.80665 gives 1.00981e-3
+    assert rounds == {9.8: True, 9.81: False, 9.80665: False}
+    other = dict(UNITS, time_s=sp.Rational("1.0098e-3"))
+    assert {float(r["g_SI"]) for r in time_unit_readings(other) if r["rounds"]} == {9.80665}

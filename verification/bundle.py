@@ -22,7 +22,7 @@ from dataclasses import asdict, dataclass, field
 from theory.simulation import IMPULSE_SCAN
 from verification.cache import Cache, json_safe
 from verification.provenance import provenance
-from verification.regimes import map_against_claims, regime_runs
+from verification.regimes import beyond, map_against_claims, regime_runs
 from verification.report_jobs import (
     THEORY_CURVE_POINTS,
     definitions,
@@ -72,6 +72,7 @@ class Bundle:
     provenance: dict
     timings: dict = field(default_factory=dict)
     regime_claims: list = field(default_factory=list)  # verification/regimes.py
+    regime_beyond: dict = field(default_factory=dict)
     definitions: dict = field(default_factory=dict)  # the observables' and errors' numbers
     depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
 
@@ -178,6 +179,7 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers) -
                   exponents=formulas, sweep=results,
                   regimes=json_safe(regime_runs(results)),
                   regime_claims=json_safe(map_against_claims(results, doc["audit"])),
+                  regime_beyond=json_safe(beyond(results, doc["audit"])),
                   definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings), timings=stages.timings)

@@ -30,11 +30,14 @@ def _runs(rows: list[tuple[float, bool]]) -> list[list[float]]:
 
 
 def regime_runs(sweep: list[dict]) -> dict:
-    """{theory: {observable: {v_i: [[p_lo, p_hi], ...]}}}: runs of p where |z| < Z_AGREE."""
+    """{theory: {observable: {v_i: [[p_lo, p_hi], ...]}}}: runs of p where |z| < Z_AGREE, at
+    the impulses swept over more than one p."""
     out: dict = {}
+    swept = [r for r in sweep
+             if sum(1 for q in sweep if q["scene"]["v_i"] == r["scene"]["v_i"]) > 1]
     for theory, suffix in THEORIES.items():
         rows: dict = {}
-        for r in sweep:
+        for r in swept:
             for name, o in r["observables"].items():
                 z = o.get(f"z{suffix}")
                 ok = z is not None and math.isfinite(z) and abs(z) < Z_AGREE
@@ -63,3 +66,18 @@ def map_against_claims(sweep: list[dict], audit: dict) -> list[dict]:
                     "within_budget": sum(abs(z) < Z_BUDGET for z in zs),
                     "z_agree": Z_AGREE, "z_budget": Z_BUDGET})
     return out
+
+
+def beyond(sweep: list[dict], audit: dict) -> dict:
+    """Beyond the largest p of the paper's agreement claim (Fig. 3): how many (p, v_i,
+    observable) points agree (|z| < Z_AGREE) with each theory."""
+    claim = next((c for c in audit["claims"] if (c.get("request") or {}).get("kind")
+                  == "agreement-up-to"), None)
+    if claim is None:
+        return {}
+    p_max = max(claim["request"]["scenes"]["p_values"])
+    pts = [o for r in sweep if r["scene"]["p"] > p_max for o in r["observables"].values()]
+    count = {theory: sum(1 for o in pts if o.get(f"z{suffix}") is not None
+                         and abs(o[f"z{suffix}"]) < Z_AGREE)
+             for theory, suffix in THEORIES.items()}
+    return {"p_max": p_max, "points": len(pts), "agree": count}
