@@ -1,4 +1,4 @@
-"""The regime map against both theories, and against the claim verdicts (verification/regimes.py)."""
+"""The regime map against both theories and the claim verdicts (verification/regimes.py)."""
 
 from verification.regimes import beyond, map_against_claims, regime_runs
 
