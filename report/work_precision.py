@@ -65,11 +65,11 @@ def _evaluator_figure(plt, rows: list[dict]):
                          if r["x"] == x and r["family"] == family and _finite(r["us_per_call"]))
             if pts:
                 ax.loglog(*zip(*pts, strict=True), "o-", label=family, ms=4)
-        ax.set_xlabel(f"10^-(certified digits), x = {x:g}")
+        ax.set_xlabel(f"error $10^{{-d}}$, d certified digits, at x = {x:g}")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("time per call [us]")
     axes[0][0].legend(fontsize=8)
-    fig.suptitle("exact-solution evaluators: H^(1)_nu(x), nu = 1/(1+p), p = 3/2")
+    fig.suptitle(r"exact-solution evaluators of $H^{(1)}_\nu(x)$, $\nu = 1/(1+p)$, $p = 3/2$")
     return fig
 
 
@@ -81,8 +81,10 @@ def _linear_figure(plt, rows: list[dict]):
                if _finite(r[key]["err_traj"])]
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label, ms=4)
-            for e, w, v in pts:
-                ax.annotate(f"v_i={v:g}", (e, w), fontsize=7)
+            for e, w, v in pts:  # inside the axes: offset towards the centre, never clipped
+                ax.annotate(f"$v_i$ = {v:g}", (e, w), fontsize=7, xytext=(-4, 4),
+                            textcoords="offset points", ha="right", annotation_clip=False)
+    ax.margins(x=0.25, y=0.15)  # room for the impulse labels
     ax.set_xlabel("trajectory error against fine stepping")
     ax.set_ylabel("wall time [s]")
     ax.grid(True, which="both", alpha=0.3)

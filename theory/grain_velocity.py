@@ -60,10 +60,13 @@ def power_counting(a_psi, mu_exp, vph_exp, k_def) -> Derivation:
     """The relations for beta that [HJK eq. 12] gives, one per term of its right side."""
     d = Derivation("power counting of eq. 12")
     s_val = d.add("substitute", ["text:wavenumber", "eq11", "eq16"],
-                  wavenumber_exponent(k_def, vph_exp))
+                  wavenumber_exponent(k_def, vph_exp),
+                  "the exponent of h in k(h) h, with k(h) as the text defines it")
     terms = balance_terms(a_psi, mu_exp)
     terms = {name: sp.expand(e.subs(S, s_val)) for name, e in terms.items()}
-    d.add("power counting", ["eq12", "eq13", "eq14"], terms)
+    d.add("power counting", ["eq12", "eq13", "eq14"], terms,
+          "each term of eq. 12's right side (named by its factor) against the left side: "
+          "the exponent of h its balance leaves")
     d.relations = {name: sp.expand(relation_from_balance(e)) for name, e in terms.items()}
     d.s = s_val
     d.terms = terms

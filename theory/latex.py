@@ -28,11 +28,19 @@ def display(expr):
     return sp.factor_terms(sp.powsimp(sp.powdenest(expr, force=True), force=True))
 
 
+def _key(name: str) -> str:
+    """A dict key as a label: a symbol name as ``name = ``; a term label ("k/h", "1/h^2",
+    "k k") as "term k/h:", so that it never reads as an equation."""
+    if name.isidentifier():
+        return f"{sp.latex(sp.Symbol(name))} = "
+    tex = name.replace("^2", "^{2}").replace(" ", r"\,")
+    return rf"\text{{term }}{tex}\!:\ "
+
+
 def to_latex(expr) -> str:
     """LaTeX of an expression, a {name: expression} dict or a sequence of expressions."""
     if isinstance(expr, dict):
-        return r",\quad ".join(f"{sp.latex(sp.Symbol(str(k)))} = {to_latex(v)}"
-                               for k, v in expr.items())
+        return r",\quad ".join(f"{_key(str(k))}{to_latex(v)}" for k, v in expr.items())
     if isinstance(expr, (list, tuple, set)):
         return r",\quad ".join(to_latex(v) for v in expr)
     expr = display(sp.sympify(expr))
