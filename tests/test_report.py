@@ -89,6 +89,12 @@ def test_quick_report_pdf_has_the_verdict_table_and_figures(quick):
         assert f"Figure {n}:" in text, n
     assert "Reproduction of the paper's Fig. 1" in text
     assert "Reproduction of the paper's Fig. 2" in text
+    # issue 13: a built PDF never says TeX was missing; the default title is not the author
+    assert "No TeX installation" not in text
+    from report.document import DEFAULT_TITLE
+
+    assert text.count(DEFAULT_TITLE) == 1
+    assert "Synthesis" in text and "Findings" in text and "Conclusion" in text
 
 
 @pytest.mark.slow

@@ -168,7 +168,8 @@ def _group(c, claims):
     lattice = simplify_positive(sp.diff(omega, K) / (omega / K))
     lattice_exact = same(lattice, 1)
     return verdict(c, decide(exact, regime=not lattice_exact), f"continuum: v_g/v_ph = "
-                   f"{g.ratio}, d2omega/dk2 = {g.curvature}; discrete chain (eq. 3): v_g/v_ph = "
+                   f"{fmt(g.ratio)}, d2omega/dk2 = {fmt(g.curvature)}; discrete chain (eq. 3): "
+                   "v_g/v_ph = "
                    f"{fmt(lattice)}",
                    "linear only for wavelengths >> grain spacing; lattice dispersion broadens "
                    "the pulse" if not lattice_exact else None, ("dispersion relation",),

@@ -31,6 +31,11 @@ def fmt(e) -> str:
     return register(sp.sstr(e), to_latex(e))
 
 
+def power(base: str, e) -> str:
+    """``base^(e)`` in evidence, typeset as a power (theory.latex.register)."""
+    return register(f"{base}^({fmt(e)})", f"{base}^{{{to_latex(e)}}}")
+
+
 def dims(lhs, rhs, functions=None) -> str:
     """The dimensional check of ``lhs = rhs`` in words."""
     return check_relation(lhs, rhs, functions=functions)[1]

@@ -13,7 +13,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, interval, same
+from theory.checks.comparison import fmt, interval, power, same
 from theory.checks.registry import check, verdict
 from theory.continuum import continuum_limit
 from theory.derivation import Derivation, exponent_of, vanishes
@@ -28,7 +28,6 @@ from theory.grain_velocity import (
     power_counting,
     solve_exponents,
 )
-from theory.latex import register, to_latex
 from theory.lattice_dispersion import agreement_domain, pieces
 from theory.linearization import force_constant
 from theory.request import NumericRequest
@@ -55,8 +54,7 @@ def _domain(asserted, name):
 
 def _elsewhere(asserted: sp.Expr, name: str) -> str:
     """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
-    return "; ".join(f"p in {interval(region)}: "
-                     + register(f"h^({fmt(expr)})", f"h^{{{to_latex(expr)}}}")
+    return "; ".join(f"p in {interval(region)}: {power('h', expr)}"
                      for expr, region in pieces(lattice_dispersion_exponents()[name])
                      if not region.is_empty and not same(expr, asserted))
 
@@ -173,7 +171,7 @@ def _wavenumber(c, claims):
     ok, ev = check_relation(c.asserted["k"], M.k)
     inv_ok, _ = check_relation(1 / c.asserted["k"], M.k)
     return verdict(c, decide(ok, corrected=inv_ok), f"k h must be dimensionless: [k] vs [1/L]: "
-                   f"{ev}", None if ok else f"k(h) = {sp.sstr(1 / c.asserted['k'])}",
+                   f"{ev}", None if ok else f"k(h) = {fmt(1 / c.asserted['k'])}",
                    ("dimensional analysis",), ev, finding=None if ok else "exponent-algebra")
 
 

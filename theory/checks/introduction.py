@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, same
+from theory.checks.comparison import fmt, power, same
 from theory.checks.exponent_algebra import judged
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, exponent_of
@@ -78,7 +78,7 @@ def _intro_mu(c, claims):
     d = Derivation.single("exponent of the force constant", "power counting", ["eq3"], derived,
                           "exponent of mu_n")
     return verdict(c, decide(exact and half_ok, corrected=half_ok), f"linearized force constant "
-                   f"~ h^({fmt(derived)}), asserted h^({fmt(c.asserted['mu_exponent'])}); "
-                   f"sqrt(mu) ~ h^({fmt(derived / 2)}) = v_ph",
-                   None if exact else f"mu ~ h^({fmt(derived)})",
+                   f"~ {power('h', derived)}, asserted {power('h', c.asserted['mu_exponent'])}; "
+                   f"sqrt(mu) ~ {power('h', derived / 2)} = v_ph",
+                   None if exact else f"mu ~ {power('h', derived)}",
                    ("expand to first order", "power counting"), derivation=d)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import dims, same
+from theory.checks.comparison import dims, fmt, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation
 from theory.exponents import exponent as _exp
@@ -113,7 +113,7 @@ def _eq19(c, claims):
     d = Derivation.single("static overlap", "equilibrium", ["eq1"], M.static_overlap(n),
                           "delta_n at rest")
     return verdict(c, decide(ok and grain_ok), f"eq. 1 at rest with a free top: eta delta_n^p = "
-                   f"{load} for contact n (below grain n, above grain {n + 1})",
+                   f"{fmt(load)} for contact n (below grain n, above grain {fmt(n + 1)})",
                    rules=("equilibrium", "solve a linear system"),
                    dims=dims(c.asserted["lhs"], c.asserted["rhs"]), derivation=d)
 
@@ -143,7 +143,7 @@ def _fit(c, claims):
     a = c.asserted
     theory, z = z_score(a["observable"], a["value"], a["err"], a["p"])
     digits = int(-sp.floor(sp.log(a["err"], 10)))  # as quoted: the error's last decimal
-    return verdict(c, "needs-numerics", f"theory at p=3/2: {sp.sstr(theory)} = "
+    return verdict(c, "needs-numerics", f"theory at p=3/2: {fmt(theory)} = "
                    f"{sp.N(theory, 4)}, paper's fit {float(a['value']):.{digits}f}±"
                    f"{float(a['err']):.{digits}f}: z (paper's fit vs formula, paper's error) = "
                    f"{sp.N(z, 3)}; the harness must reproduce the fit", rules=("statistics",),
