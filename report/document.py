@@ -117,9 +117,28 @@ def claim_rows(bundle) -> list[dict]:
             "sentence_tex": first_clauses(c.get("correction_parts") or c.get("evidence_parts")
                                           or [["text", _sentence(c)]], EVIDENCE_SENTENCE),
             "derivation_name": name,
-            "shared_with": shared, "finding": c.get("finding"),
+            "shared_with": shared, "finding": c.get("finding"), "derivation_ref": None,
         })
     return rows
+
+
+def holding_derivations(claims: list[dict]) -> list[dict]:
+    """The derivations the holding claims rest on, each once, with the claims that use it;
+    one a detailed claim already shows is referenced there instead."""
+    shown = {c["derivation_name"]: c["n"] for c in claims if c["detailed"] and c["steps"]}
+    out: dict = {}
+    for c in claims:
+        name = c["derivation_name"]
+        if c["detailed"] or not name or not c["steps"]:
+            continue
+        if name in shown:
+            c["derivation_ref"] = ("claim", shown[name])
+            continue
+        entry = out.setdefault(name, {"name": name, "steps": c["steps"], "claims": [],
+                                      "k": len(out) + 1})
+        entry["claims"].append(c)
+        c["derivation_ref"] = ("derivation", entry["k"])
+    return list(out.values())
 
 
 def finding_groups(bundle, claims: list[dict]) -> list[dict]:
@@ -359,6 +378,7 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "fits_hold": all(c["verdict"] == "holds" for c in claims if c["id"] in FIT_CLAIMS),
         "regime_claims": bundle.regime_claims, "beyond": bundle.regime_beyond,
         "colour_of": VERDICT_COLORS,
+        "derivations": holding_derivations(claims),
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
         "counts": _verdict_counts(bundle), "total": len(claims),

@@ -108,10 +108,12 @@ def test_impulse_regime_finds_the_run_of_agreeing_impulses():
     req = NumericRequest("impulse-regime", ("A_max", "v_max"), Scenes((1.5,), 0.1, 2000),
                          impulses=(1e-4, 1e-2, 1.0, 10.0))
     z = {1e-4: (0.2, 1.0), 1e-2: (1.0, -1.5), 1.0: (7.0, 2.0), 10.0: (12.0, 3.2)}
-    res = {(1.5, v): fake(*zs) for v, zs in z.items()}
+    res = {(1.5, v): {"observables": {"A_max": obs(za, -0.08 + za / 100),
+                                      "v_max": obs(zv, -0.25)}} for v, (za, zv) in z.items()}
     out = verdicts._impulse_regime(req, res)
     assert out["holds"] and "[0.0001, 0.01]" in out["evidence"]
     assert "A_max leaves first" in out["evidence"]
+    assert "A_max -0.070 -> +0.040" in out["evidence"]  # what takes over, computed
     res[(1.5, 1e-2)] = fake(4.0, 0.0)  # no two consecutive impulses agree
     assert not verdicts._impulse_regime(req, res)["holds"]
 

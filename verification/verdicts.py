@@ -153,9 +153,14 @@ def _impulse_regime(req: NumericRequest, results) -> dict:
     if holds:
         lo, hi = vis[longest[0]], vis[longest[1]]
         above = [v for v in vis if v > hi]
+        top = vis[-1]
+        moved = ", ".join(f"{name} {_obs(results, p, hi, name)['exponent']:+.3f} -> "
+                          f"{_obs(results, p, top, name)['exponent']:+.3f}"
+                          for name in req.observables)
         ev = (f"all four laws hold (|z| < {Z_BUDGET:g}) for v_i in [{lo:g}, {hi:g}]"
               + (f"; above it {worst[above[0]][0]} leaves first (z = "
-                 f"{worst[above[0]][1]:+.1f} at v_i = {above[0]:g})" if above else "")
+                 f"{worst[above[0]][1]:+.1f} at v_i = {above[0]:g}); what takes over, the "
+                 f"exponents from v_i = {hi:g} to {top:g}: {moved}" if above else "")
               + f"; {ev}")
     return {"holds": holds, "evidence": ev}
 
