@@ -19,25 +19,13 @@ from dataclasses import dataclass, field
 
 from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
-from report.latex import (
-    Tex,
-    escape,
-    first_clauses,
-    is_math,
-    paper_math,
-    paper_text,
-    parts_tex,
-    render,
-)
+from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
+from report.latex import Tex, escape, render
 from theory.verdict import LATEX_COLOURS
 from verification.cache import write_atomic
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
-VERDICT_COLORS = {verdict: name for verdict, (name, _) in LATEX_COLOURS.items()}
-EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
-LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
-QUIET = ("holds", "not-checkable", "needs-numerics")  # no finding: holds, or nothing to judge
 FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
               "text:fit-wavelength")
 
@@ -53,99 +41,6 @@ class Report:
     build: BuildResult | None
     timings: dict = field(default_factory=dict)
     work_precision: list = field(default_factory=list)  # its diagrams, PDF and PNG
-
-
-def _where(ref: str) -> str:
-    kind, _, rest = ref.partition(":")
-    return f"eq. ({rest})" if kind == "eq" else rest.replace("-", " ")
-
-
-def _sentence(c: dict) -> str:
-    """One sentence for a finding: the correction if there is one, else the evidence's start."""
-    text = c["correction"] or c["evidence"]
-    if len(text) > EVIDENCE_SENTENCE:
-        cut = text[:EVIDENCE_SENTENCE]
-        text = cut[: cut.rfind("; ")] if "; " in cut else cut.rsplit(" ", 1)[0] + " ..."
-    return text
-
-
-def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
-    """Short transcriptions side by side on one displayed line, long ones alone."""
-    lines, line, used = [], [], 0
-    for key, tex in items:
-        size = len(tex) + len(key)
-        if line and used + size > width:
-            lines.append(line)
-            line, used = [], 0
-        line.append((key, tex))
-        used += size
-    return lines + ([line] if line else [])
-
-
-def _tex_or_text(c: dict, key: str) -> Tex:
-    """Evidence or correction with its formulas typeset (theory/latex.markup's parts)."""
-    parts = c.get(f"{key}_parts")
-    return parts_tex(parts) if parts else escape(c.get(key) or "")
-
-
-def claim_rows(bundle) -> list[dict]:
-    """The claims with their quotes as LaTeX and their derivations, in the paper's order; a
-    derivation several claims share is shown with the first and referenced by the others."""
-    rows, shown = [], {}
-    for i, c in enumerate(bundle.audit["claims"], start=1):
-        derivation = c["derivation"] or {}
-        steps = derivation.get("steps", [])
-        name = derivation.get("name")
-        detailed = c["verdict"] != "holds"
-        shared = shown.get(name) if name and detailed else None
-        if name and detailed and shared is None:
-            shown[name] = i
-        steps = [] if shared else steps
-        math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
-        rows.append({
-            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
-            "color": VERDICT_COLORS[c["verdict"]], "math": math,
-            "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
-            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
-                      for s in steps],
-            "evidence": c["evidence"], "correction": c["correction"],
-            "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
-            "sentence": _sentence(c), "detailed": detailed,
-            "evidence_tex": _tex_or_text(c, "evidence"),
-            "correction_tex": _tex_or_text(c, "correction"),
-            "sentence_tex": first_clauses(c.get("correction_parts") or c.get("evidence_parts")
-                                          or [["text", _sentence(c)]], EVIDENCE_SENTENCE),
-            "derivation_name": name,
-            "shared_with": shared, "finding": c.get("finding"), "derivation_ref": None,
-        })
-    return rows
-
-
-def holding_derivations(claims: list[dict]) -> list[dict]:
-    """The derivations the holding claims rest on, each once, with the claims that use it;
-    one a detailed claim already shows is referenced there instead."""
-    shown = {c["derivation_name"]: c["n"] for c in claims if c["detailed"] and c["steps"]}
-    out: dict = {}
-    for c in claims:
-        name = c["derivation_name"]
-        if c["detailed"] or not name or not c["steps"]:
-            continue
-        if name in shown:
-            c["derivation_ref"] = ("claim", shown[name])
-            continue
-        entry = out.setdefault(name, {"name": name, "steps": c["steps"], "claims": [],
-                                      "k": len(out) + 1})
-        entry["claims"].append(c)
-        c["derivation_ref"] = ("derivation", entry["k"])
-    return list(out.values())
-
-
-def finding_groups(bundle, claims: list[dict]) -> list[dict]:
-    """Each shared finding once, with the claims that show it (theory/findings.py)."""
-    by_id = {c["id"]: c for c in claims}
-    return [dict(f, rows=[by_id[cid] for cid in f["claims"]])
-            for f in bundle.audit.get("findings", [])]
 
 
 def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:
