@@ -1,0 +1,35 @@
+"""The claims as the report shows them (report/claims.py): derivations once, findings grouped."""
+
+from types import SimpleNamespace
+
+from report.claims import claim_rows, finding_groups, holding_derivations
+
+
+def claim(cid, verdict, derivation=None, finding=None):
+    steps = [{"rule": "substitute", "inputs": ["eq6"], "latex": "x", "note": ""}]
+    return {"id": cid, "paper_ref": "eq:7", "quote": "u = h", "verdict": verdict,
+            "evidence": f"evidence of {cid}", "correction": None, "rules": [],
+            "dimensions": "n/a", "finding": finding, "asserted": [],
+            "derivation": {"name": derivation, "steps": steps} if derivation else None}
+
+
+def test_a_shared_derivation_is_shown_once():
+    audit = {"claims": [claim("a", "holds", "bessel"), claim("b", "holds", "bessel"),
+                        claim("c", "fails", "algebra"), claim("d", "fails", "algebra"),
+                        claim("e", "holds", "algebra")], "findings": []}
+    rows = claim_rows(SimpleNamespace(audit=audit))
+    assert rows[2]["steps"] and not rows[3]["steps"] and rows[3]["shared_with"] == 3
+    shown = holding_derivations(rows)
+    assert [d["name"] for d in shown] == ["bessel"]
+    assert [c["id"] for c in shown[0]["claims"]] == ["a", "b"]
+    assert rows[4]["derivation_ref"] == ("claim", 3)  # a holding claim points to the detail
+
+
+def test_findings_group_their_claims():
+    audit = {"claims": [claim("eq2", "holds-with-correction", finding="contact-indexing"),
+                        claim("eq3", "holds-with-correction", finding="contact-indexing")],
+             "findings": [{"name": "contact-indexing", "title": "t", "about": "a",
+                           "claims": ["eq2", "eq3"]}]}
+    bundle = SimpleNamespace(audit=audit)
+    (group,) = finding_groups(bundle, claim_rows(bundle))
+    assert [r["id"] for r in group["rows"]] == ["eq2", "eq3"]
