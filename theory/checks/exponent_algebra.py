@@ -13,7 +13,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, interval, same
+from theory.checks.comparison import fmt, interval, power, same
 from theory.checks.registry import check, verdict
 from theory.continuum import continuum_limit
 from theory.derivation import Derivation, exponent_of, vanishes
@@ -54,7 +54,7 @@ def _domain(asserted, name):
 
 def _elsewhere(asserted: sp.Expr, name: str) -> str:
     """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
-    return "; ".join(f"p in {interval(region)}: h^({fmt(expr)})"
+    return "; ".join(f"p in {interval(region)}: {power('h', expr)}"
                      for expr, region in pieces(lattice_dispersion_exponents()[name])
                      if not region.is_empty and not same(expr, asserted))
 
@@ -94,10 +94,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
     beta_ok = balance(claims["text:beta-relation"].asserted["beta"]).holds
     if not algebra_ok or domain.is_empty:
         outcome = "fails"
-    elif domain == M.P_DOMAIN:  # right everywhere: as derived, or after a corrected derivation
-        outcome = decide(beta_ok, corrected=True)
-    else:
-        outcome = decide(True, regime=True)
+    else:  # right on ``domain``; "invalid-derivation" where the paper's algebra cannot give it
+        outcome = decide(True, regime=domain != M.P_DOMAIN, derivation_ok=beta_ok)
     ev = (f"{algebra_note}; the beta relation it rests on "
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
           f"lattice-dispersion re-derivation agrees on p in {interval(domain)}")
@@ -105,7 +103,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
         f"re-derived (lattice dispersion) for p in {interval(domain)} only; "
         f"{_elsewhere(asserted, name)}")
     return verdict(c, outcome, ev, corr, ("solve a linear system", "power counting"),
-                   request=request, derivation=exponent_story(name, claims))
+                   request=request, derivation=exponent_story(name, claims),
+                   finding=None if beta_ok else "exponent-algebra")
 
 
 @check("eq12")
@@ -128,8 +127,13 @@ def _eq12(c, claims):
           "right side with the profile mu(h) of the text")
     d.add("continuum limit", ["eq3", "eq5"], cont.result, "psi_tt from the continuum limit")
     d.add("compare", ["eq5", "eq12"], const, "the factor between them, set to 1 by the paper")
-    return verdict(c, decide(ok), f"eq. 5 with v = psi_t is eq. 12 times {fmt(const)}, "
+    # a dropped dimensional factor is a correction, not "holds" beside inconsistent dimensions
+    return verdict(c, decide(ok and consistent, corrected=ok and restored),
+                   f"eq. 5 with v = psi_t is eq. 12 times {fmt(const)}, "
                    f"{'a constant' if const_ok else 'not constant'} (set to 1 by the paper)",
+                   None if consistent or not restored else
+                   f"dv/dt = {fmt(const)} d/dh[mu(h) d psi/dh]: the factor carries the "
+                   "dimensions (units where it is 1)",
                    rules=("substitute",),
                    dims=f"{dim_ev}; with the dropped factor: "
                         f"{'consistent' if restored else 'inconsistent'}", derivation=d)
@@ -155,7 +159,8 @@ def _eq14(c, claims):
     kind = "a phase" if phase_ok else "a real factor, not a phase"
     d = Derivation.single("phase of the ansatz of eq. 14", "compare", ["eq14"],
                           sp.exp(coeff * M.phi), "the factor phi enters by: exp(i phi) for a phase")
-    return verdict(c, "not-checkable", "ansatz; the phase difference phi enters as "
+    return verdict(c, "not-checkable" if phase_ok else "holds-with-correction",
+                   "ansatz; the phase difference phi enters as "
                    f"exp({sp.sstr(coeff)}*phi), {kind}",
                    None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",),
                    derivation=d)
@@ -166,8 +171,8 @@ def _wavenumber(c, claims):
     ok, ev = check_relation(c.asserted["k"], M.k)
     inv_ok, _ = check_relation(1 / c.asserted["k"], M.k)
     return verdict(c, decide(ok, corrected=inv_ok), f"k h must be dimensionless: [k] vs [1/L]: "
-                   f"{ev}", None if ok else f"k(h) = {sp.sstr(1 / c.asserted['k'])}",
-                   ("dimensional analysis",), ev)
+                   f"{ev}", None if ok else f"k(h) = {fmt(1 / c.asserted['k'])}",
+                   ("dimensional analysis",), ev, finding=None if ok else "exponent-algebra")
 
 
 @check("text:beta-relation")
@@ -187,7 +192,8 @@ def _beta(c, claims):
     return verdict(c, decide(b.holds), ev, None if b.holds else
                    f"dominant balance: beta = {fmt(relation)}; the exponents need a second, "
                    "independent argument (e.g. lattice dispersion)",
-                   ("power counting", "dimensional analysis"), derivation=d)
+                   ("power counting", "dimensional analysis"), derivation=d,
+                   finding=None if b.holds else "exponent-algebra")
 
 
 @check("text:alpha-relation")
