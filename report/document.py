@@ -19,15 +19,13 @@ from dataclasses import dataclass, field
 
 from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
-from report.latex import Tex, escape, is_math, paper_math, paper_text, render
+from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
+from report.latex import Tex, escape, render
 from theory.verdict import LATEX_COLOURS
 from verification.cache import write_atomic
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
-VERDICT_COLORS = {verdict: name for verdict, (name, _) in LATEX_COLOURS.items()}
-EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
-LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
 FIT_CLAIMS = ("text:fit-displacement", "text:fit-grain-velocity", "text:fit-period",
               "text:fit-wavelength")
 
@@ -43,53 +41,6 @@ class Report:
     build: BuildResult | None
     timings: dict = field(default_factory=dict)
     work_precision: list = field(default_factory=list)  # its diagrams, PDF and PNG
-
-
-def _where(ref: str) -> str:
-    kind, _, rest = ref.partition(":")
-    return f"eq. ({rest})" if kind == "eq" else rest.replace("-", " ")
-
-
-def _sentence(c: dict) -> str:
-    """One sentence for a finding: the correction if there is one, else the evidence's start."""
-    text = c["correction"] or c["evidence"]
-    if len(text) > EVIDENCE_SENTENCE:
-        cut = text[:EVIDENCE_SENTENCE]
-        text = cut[: cut.rfind("; ")] if "; " in cut else cut.rsplit(" ", 1)[0] + " ..."
-    return text
-
-
-def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
-    """Short transcriptions side by side on one displayed line, long ones alone."""
-    lines, line, used = [], [], 0
-    for key, tex in items:
-        size = len(tex) + len(key)
-        if line and used + size > width:
-            lines.append(line)
-            line, used = [], 0
-        line.append((key, tex))
-        used += size
-    return lines + ([line] if line else [])
-
-
-def claim_rows(bundle) -> list[dict]:
-    """The claims with their quotes as LaTeX and their derivations, in the paper's order."""
-    rows = []
-    for i, c in enumerate(bundle.audit["claims"], start=1):
-        steps = (c["derivation"] or {}).get("steps", [])
-        math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
-        rows.append({
-            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
-            "color": VERDICT_COLORS[c["verdict"]], "math": math,
-            "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
-            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
-                      for s in steps],
-            "evidence": c["evidence"], "correction": c["correction"],
-            "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
-            "sentence": _sentence(c),
-        })
-    return rows
 
 
 def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:
@@ -131,7 +82,9 @@ def exponent_rows(bundle) -> list[dict]:
                      "stat": ours.get("stat_err"), "sys": ours.get("sys_err"),
                      "z": ours.get("z"), "verdict": ours.get("verdict", "n/a"),
                      "claim_verdict": f["verdict"],
-                     "numeric": bundle.numeric_results.get(f["claim"])})
+                     "numeric": bundle.numeric_results.get(f["claim"]),
+                     "paper_style": ours.get("paper_style_err"),
+                     "breakdown": ours.get("sys_breakdown") or {}})
     return rows
 
 
@@ -147,6 +100,12 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                             [[r["observable"], r["name"], r["theory"], r["paper_value"],
                               r["paper_err"], r["ours"], r["stat"], r["sys"], r["z"],
                               r["verdict"]] for r in exps])
+    parts = ("fit_range", "reading", "dt", "N", "resolution")
+    systematic = F.write_csv(folder, "systematic_errors",
+                             ["observable", "regression_err", "stat_err", *parts, "sys_err"],
+                             [[r["observable"], r["paper_style"], r["stat"],
+                               *(r["breakdown"].get(k) for k in parts), r["sys"]]
+                              for r in exps])
     counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims"],
                          list(bundle.audit["summary"].items()))
     orders = F.write_csv(folder, "spectrum_orders",
@@ -158,7 +117,7 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                          _min_digits(bundle.hankel))
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
-    return [verdicts, exponents, counts, orders, digits, times]
+    return [verdicts, exponents, systematic, counts, orders, digits, times]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -191,12 +150,25 @@ def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple
         return [], "report/work_precision.py is missing: the diagrams could not be drawn."
     data = _work_precision_csv(bundle.precision, folder)
     figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
-             "csv": data.get(p.stem, "")}
+             "csv": data.get(p.stem, ""),
+             "best": _best_per_method(bundle.precision, p.stem.removeprefix("work_precision_"))}
             for p in map(pathlib.Path, written) if p.suffix == ".pdf"]
     note = ("" if not bundle.precision.get("quick") else
             "These diagrams come from the quick study (granaudit precision --quick); run "
             "granaudit precision once and the report shows the full study.")
     return figs, note
+
+
+def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
+    """(method, smallest exponent error, its wall time) per method of one study scene."""
+    out = []
+    for r in doc.get("studies", []):
+        pts = [pt for pt in r["points"] if r["scene"] == scene and not pt.get("failed")
+               and pt.get("err_exp") is not None]
+        if pts:
+            best = min(pts, key=lambda pt: pt["err_exp"])
+            out.append((r["method"], best["err_exp"], best["wall_s"]))
+    return out
 
 
 POINT_FIELDS = ("knob", "dt", "dt_omega", "rtol", "wall_s", "force_evals", "err_traj",
@@ -241,8 +213,6 @@ def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
                "impulses the paper's claims need.")
     out.append("The paper's own data are not available: its figures are compared through the "
                "numbers quoted in its text, not point by point.")
-    if not tex:
-        out.append("No TeX installation was found: audit.pdf was not built here.")
     return out
 
 
@@ -294,8 +264,18 @@ def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
 def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times: dict) -> dict:
     claims = claim_rows(bundle)
     return {
-        "title": title, "subtitle": DEFAULT_TITLE, "bundle": bundle, "claims": claims,
-        "findings": [c for c in claims if c["verdict"] != "holds"],
+        "title": title, "subtitle": "" if title == DEFAULT_TITLE else DEFAULT_TITLE,
+        "bundle": bundle, "claims": claims,
+        "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
+        "open": [c for c in claims if c["verdict"] in QUIET[1:]],
+        "groups": finding_groups(bundle, claims),
+        "v": {c["id"]: c for c in claims}, "defs": bundle.definitions,
+        "fits_hold": all(c["verdict"] == "holds" for c in claims if c["id"] in FIT_CLAIMS),
+        "regime_claims": bundle.regime_claims, "beyond": bundle.regime_beyond,
+        "colour_of": VERDICT_COLORS,
+        "derivations": holding_derivations(claims),
+        "holding": [c for c in claims if not c["detailed"]],
+        "depth": getattr(bundle, "depth", None),
         "counts": _verdict_counts(bundle), "total": len(claims),
         "figs": figs, "exponent_rows": exponent_rows(bundle), "wp": wp, "wp_note": wp_note,
         "prov": bundle.provenance, "timings": _timing_rows(bundle, extra_times),
