@@ -68,3 +68,11 @@ def test_energy_and_momentum_balance_in_both_chains(study):
     assert study["momentum"]["horizontal"]["gravity_impulse"] == 0.0
     vert = study["momentum"]["vertical"]
     assert math.isclose(vert["gravity_impulse"], -vert["wall_static_impulse"])
+
+
+def test_the_conclusion_answers_in_the_audits_form(study):
+    dispersive, soliton = W.dispersive_answer(study), W.no_soliton_answer(study)
+    assert dispersive["holds"] and dispersive["verdict"] == "holds-with-correction"
+    assert "wall" in dispersive["correction"] and soliton["holds"]
+    broken = dict(study, summary=dict(study["summary"], horizontal_constant=False))
+    assert not W.no_soliton_answer(broken)["holds"] and not W.dispersive_answer(broken)["holds"]

@@ -290,3 +290,42 @@ def summary(horizontal: dict, vertical: dict, law: dict) -> dict:
                                  or _constant(vertical["width_rel_change"])),
         "constant_tol": CONSTANT_TOL,
     }
+
+
+def dispersive_answer(study: dict) -> dict:
+    """conclusion:dispersive in the form theory.audit.Audit.with_numerics takes: dispersive
+    (the vertical pulse changes, the horizontal one does not), energy conserved, and the
+    momentum's conservation qualified by when the wall feels the pulse."""
+    s, m, e = study["summary"], study["momentum"], study["energy_drift"]
+    vert, flat = study["vertical"], study["horizontal"]
+    dispersive = s["vertical_changes"] and s["horizontal_constant"]
+    evidence = (
+        f"vertical v_max ~ h^({vert['peak_exponent']['value']:.4f} +- "
+        f"{vert['peak_exponent']['err']:.4f}), width ~ h^({vert['width_exponent']['value']:.4f}"
+        f" +- {vert['width_exponent']['err']:.4f}); horizontal peak and width change by "
+        f"{flat['peak_rel_change']['value']:.1e}, {flat['width_rel_change']['value']:.1e}; "
+        f"energy drift {e['vertical']:.1e} (vertical), {e['horizontal']:.1e} (horizontal); "
+        f"sum m v = m v_i to {m['vertical']['conserved_residual']:.1e} until t = "
+        f"{m['vertical']['conserved_until']:.4g}, then changes by "
+        f"{m['vertical']['change_after']:+.3g} m v_i (the wall's excess reaction)")
+    if not dispersive:
+        return {"holds": False, "evidence": evidence}
+    return {"holds": True, "verdict": "holds-with-correction", "evidence": evidence,
+            "correction": "the chain's momentum is not conserved in general: gravity adds "
+                          "N m g t and the wall takes it back; sum m v = m v_i holds only "
+                          "until the pulse reaches the wall"}
+
+
+def no_soliton_answer(study: dict) -> dict:
+    """conclusion:no-soliton: the horizontal chain carries a solitary wave of constant speed
+    and shape with V ~ v_m^q of theory; the vertical chain's pulse does not."""
+    s, flat, law = study["summary"], study["horizontal"], study["speed_amplitude"]
+    holds = s["horizontal_constant"] and s["speed_law_holds"] and s["vertical_changes"]
+    return {"holds": bool(holds), "evidence": (
+        f"g = 0: V = {flat['speed']['value']:.6g} +- {flat['speed']['err']:.1e} grains per "
+        f"time, speed, peak and width constant to {s['constant_tol']:g} (changes "
+        f"{flat['speed_rel_change']['value']:.1e}, {flat['peak_rel_change']['value']:.1e}, "
+        f"{flat['width_rel_change']['value']:.1e}); V ~ v_m^q, q = {law['q_fit']:.6f} +- "
+        f"{law['q_err']:.1e} against (p - 1)/(p + 1) = {law['q_theory']:.6f}; g = 1: the peak "
+        f"and width change by {study['vertical']['peak_rel_change']['value']:+.2f}, "
+        f"{study['vertical']['width_rel_change']['value']:+.2f} over the same grains")}
