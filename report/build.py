@@ -17,6 +17,8 @@ import subprocess
 import tempfile
 from dataclasses import dataclass, field
 
+from verification.atomic_file import copy_file
+
 TIMEOUT_S = 300  # a run of pdflatex on this report takes seconds; a hang is an error
 UNDEFINED = re.compile(r"(Reference|Citation) `[^']*' on page \d+ undefined|"
                        r"There were undefined references")
@@ -118,7 +120,7 @@ def build_pdf(folder: pathlib.Path, tex: str = "audit.tex", deps=()) -> BuildRes
         log_path = build / f"{stem}.log"
         log = log_path.read_text(errors="replace") if log_path.exists() else out
         if log_path.exists():
-            _move_in(log_path, folder / f"{stem}.log")
+            copy_file(log_path, folder / f"{stem}.log")
         pdf = build / f"{stem}.pdf"
         if code or not pdf.exists():
             tail = "\n".join(line for line in log.splitlines() if line.startswith("!"))[:2000]
@@ -126,18 +128,8 @@ def build_pdf(folder: pathlib.Path, tex: str = "audit.tex", deps=()) -> BuildRes
         result = BuildResult(folder / f"{stem}.pdf", name, _pages(pdf, log),
                              sorted(set(m.group(0) for m in UNDEFINED.finditer(log))),
                              _inputs(build, stem))
-        _move_in(pdf, folder / f"{stem}.pdf")
+        copy_file(pdf, folder / f"{stem}.pdf")
     return result
-
-
-def _move_in(src: pathlib.Path, dst: pathlib.Path) -> None:
-    """Copy ``src`` to ``dst`` atomically (a temporary file beside ``dst``, then rename)."""
-    tmp = dst.with_name(f".{dst.name}.tmp")
-    try:
-        shutil.copy2(src, tmp)
-        os.replace(tmp, dst)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def pdf_text(pdf: pathlib.Path) -> str | None:

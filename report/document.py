@@ -7,7 +7,6 @@ and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pd
 
 from __future__ import annotations
 
-import importlib
 import multiprocessing
 import os
 import pathlib
@@ -22,7 +21,7 @@ from report.build import BuildResult, build_pdf, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
 from report.latex import Tex, escape, render
 from theory.verdict import LATEX_COLOURS
-from verification.cache import write_atomic
+from verification.atomic_file import write_text
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
@@ -130,24 +129,19 @@ def _work_precision_parts(doc: dict) -> list[dict]:
 
 
 def _work_precision_diagrams(doc: dict, folder: pathlib.Path) -> list[str]:
-    """report/work_precision.py's diagrams (PDF and PNG) under figures/; [] where absent."""
-    try:
-        wp = importlib.import_module("report.work_precision")
-    except ImportError:
-        return []
-    written = wp.write_work_precision_diagrams(doc, folder / "figures")
+    """report/work_precision.py's diagrams (PDF and PNG) under figures/."""
+    from report.work_precision import write_work_precision_diagrams
+
+    written = write_work_precision_diagrams(doc, folder / "figures")
     return [pathlib.Path(p).resolve().relative_to(folder.resolve()).as_posix() for p in written]
 
 
 def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple[list, str]:
     """(figures, note): the work-precision diagrams where both pieces exist."""
     if bundle.precision is None:
-        return [], ("The work-precision studies (verification/precision.py) are not in this "
-                    "checkout, so this report has no work-precision diagrams.")
+        return [], "This bundle holds no work-precision study."
     if "skipped" in bundle.precision:
         return [], bundle.precision["skipped"] + "."
-    if not written:
-        return [], "report/work_precision.py is missing: the diagrams could not be drawn."
     data = _work_precision_csv(bundle.precision, folder)
     figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
              "csv": data.get(p.stem, ""),
@@ -308,7 +302,7 @@ def write_report(bundle, out: pathlib.Path, title: str | None = None, build: boo
     times["figures"] = time.perf_counter() - start
     tables = _csv_tables(bundle, out, exponent_rows(bundle))
     tex = render(TEMPLATE, **context(bundle, title or DEFAULT_TITLE, figs, wp, wp_note, times))
-    write_atomic(out / "audit.tex", _tidy(tex))
+    write_text(out / "audit.tex", _tidy(tex))
     result = None
     if build and tex_available():
         tick("pdf", 0, 1)

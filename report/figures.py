@@ -11,10 +11,7 @@ import csv
 import hashlib
 import io
 import json
-import os
 import pathlib
-import shutil
-import tempfile
 import textwrap
 from dataclasses import dataclass
 
@@ -25,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from theory.verdict import FIT_HEX  # noqa: E402
-from verification.cache import write_atomic  # noqa: E402
+from verification.atomic_file import copy_file, write_file, write_text  # noqa: E402
 
 OBSERVABLES = ("A_max", "v_max", "T_max", "N_lead")
 LABELS = {"A_max": "A_max (displacement)", "v_max": "v_max (grain velocity)",
@@ -66,15 +63,9 @@ def _save(fig, folder: pathlib.Path, name: str) -> tuple[str, str]:
         fig.set_layout_engine("none")
     out = []
     for ext in ("pdf", "png"):
-        path = folder / "figures" / f"{name}.{ext}"
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{name}.", suffix=f".{ext}")
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, metadata={"CreationDate": None} if ext == "pdf" else None)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
+        meta = {"CreationDate": None} if ext == "pdf" else None
+        write_file(folder / "figures" / f"{name}.{ext}",
+                   lambda tmp, ext=ext, meta=meta: fig.savefig(tmp, format=ext, metadata=meta))
         out.append(f"figures/{name}.{ext}")
     plt.close(fig)
     return out[0], out[1]
@@ -87,7 +78,7 @@ def write_csv(folder: pathlib.Path, name: str, header, rows) -> str:
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(header)
     writer.writerows(rows)
-    write_atomic(folder / "data" / f"{name}.csv", buf.getvalue())
+    write_text(folder / "data" / f"{name}.csv", buf.getvalue())
     return f"data/{name}.csv"
 
 
@@ -311,27 +302,15 @@ def draw(name: str, fn, args: tuple, folder: pathlib.Path,
     fig = Figure(name, f"figures/{name}.pdf", f"figures/{name}.png", f"data/{name}.csv")
     if all(p.exists() for p in stored.values()):
         for ext, src in stored.items():
-            _copy_atomic(src, folder / getattr(fig, ext))
+            copy_file(src, folder / getattr(fig, ext))
         return fig
     fig = fn(*args, folder)
     if fig.name != name:
         raise ValueError(f"{fn.__name__} wrote {fig.name}, expected {name}")
     cache.mkdir(parents=True, exist_ok=True)
     for ext, dst in stored.items():
-        _copy_atomic(folder / getattr(fig, ext), dst)
+        copy_file(folder / getattr(fig, ext), dst)
     return fig
-
-
-def _copy_atomic(src: pathlib.Path, dst: pathlib.Path) -> None:
-    dst.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=dst.parent, prefix=f".{dst.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        shutil.copyfile(src, tmp)
-        os.replace(tmp, dst)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def draw_many(name: str, fn, args: tuple, folder: pathlib.Path,
@@ -346,10 +325,10 @@ def draw_many(name: str, fn, args: tuple, folder: pathlib.Path,
         files = json.loads(manifest.read_text())
         if all((store / f).exists() for f in files):
             for f in files:
-                _copy_atomic(store / f, folder / f)
+                copy_file(store / f, folder / f)
             return files
     files = fn(*args, folder)
     for f in files:
-        _copy_atomic(folder / f, store / f)
-    write_atomic(manifest, json.dumps(files))
+        copy_file(folder / f, store / f)
+    write_text(manifest, json.dumps(files))
     return files

@@ -4,9 +4,9 @@ one line per method, from the ``granaudit precision`` document.  PNG and PDF."""
 from __future__ import annotations
 
 import math
-import os
 import pathlib
-import tempfile
+
+from verification.atomic_file import write_file
 
 ERRORS = (("err_traj", "trajectory error"), ("err_obs", "leading-peak error"),
           ("err_exp", "exponent error"))
@@ -17,24 +17,16 @@ def _finite(x) -> bool:
 
 
 def _save(fig, folder: pathlib.Path, stem: str) -> list[pathlib.Path]:
-    """Each format to a temporary file in ``folder``, then os.replace: never half a file."""
-    paths = []
-    for ext in ("png", "pdf"):
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{stem}.", suffix=f".{ext}")
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, dpi=150, bbox_inches="tight")
-            os.replace(tmp, folder / f"{stem}.{ext}")
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
-        paths.append(folder / f"{stem}.{ext}")
-    return paths
+    """Each format written atomically (verification/atomic_file.py): never half a file."""
+    return [write_file(folder / f"{stem}.{ext}",
+                       lambda tmp, ext=ext: fig.savefig(tmp, format=ext, dpi=150,
+                                                        bbox_inches="tight"))
+            for ext in ("png", "pdf")]
 
 
 def scene_words() -> dict[str, str]:
-    """The study scenes of verification/precision.py in its own words (for the titles)."""
-    from verification.precision import SCENES
+    """The study scenes of verification/integrator_study.py in its own words (for the titles)."""
+    from verification.integrator_study import SCENES
 
     return {s.name: s.why for s in SCENES}
 

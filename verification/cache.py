@@ -16,8 +16,7 @@ from functools import lru_cache
 
 import numpy as np
 
-# write_atomic: also the name report/document.py and report/figures.py import from here
-from verification.atomic_file import write_text as write_atomic
+from verification.atomic_file import write_text
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CODE_PACKAGES = ("theory", "numerics", "verification")
@@ -101,6 +100,6 @@ class Cache:
         self.folder.mkdir(parents=True, exist_ok=True)
         entry = {"key": self.key(job, **args), "args": args, "sha256": _digest(payload),
                  "payload": payload}
-        write_atomic(self.path(job, **args), json.dumps(entry, sort_keys=True))
+        write_text(self.path(job, **args), json.dumps(entry, sort_keys=True))
 
 

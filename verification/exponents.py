@@ -40,11 +40,6 @@ def depth_scene(p: float, v_i: float, N: int = 2000, integrator: str = INTEGRATO
     return Scene(p=p, v_i=v_i, N=N, integrator=integrator, accuracy=accuracy)
 
 
-def harness_scene(p: float, v_i: float, N: int = 2000) -> Plan:
-    """The baseline run of a depth fit, planned (kept for verification/bundle.py)."""
-    return make_plan(depth_scene(p, v_i, N), DEPTH_FIT)
-
-
 def variant_scenes(plan: Plan) -> dict[str, Scene]:
     """The runs the systematic error needs beyond the baseline ``plan``: dt x DT_FACTOR,
     and N x N_FACTOR with the same grains, snapshots, dt and end time (the wall's effect)."""

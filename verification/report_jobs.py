@@ -1,11 +1,9 @@
 """The numerical jobs of the report, each a top-level function a worker process can run: the
 Fig. 1/2 run at the Hertzian p = 3/2, the continuum-limit convergence (numerics/spectrum.py),
 the Hankel accuracy map (numerics/hankel_accuracy.py), the exponent formulas for Fig. 3, and
-the work-precision studies where verification/precision.py exists."""
+the work-precision studies (verification/precision.py)."""
 
 from __future__ import annotations
-
-import importlib
 
 import numpy as np
 
@@ -20,14 +18,18 @@ def definitions() -> dict:
     """The numbers that define the observables, their readings and the systematic error, as
     verification/observables.py and verification/exponents.py use them (for the report's
     text)."""
+    from numerics.integrators import INTEGRATORS
+    from numerics.purpose import DEPTH_FIT
     from verification import exponents as E
     from verification import observables as O
 
     return {"arrival_fraction": O.ARRIVAL_FRACTION,
             "readings": {k: list(v) for k, v in O.READINGS.items()},
             "fit_range": list(E.FIT_RANGE), "range_variants": [list(r) for r in E.RANGE_VARIANTS],
-            "dt_factor": E.DT_FACTOR, "n_factor": E.N_FACTOR, "snapshots": E.SNAPSHOTS,
-            "deepest": E.DEEPEST, "integrator": E.INTEGRATOR, "dt_omega": E.DT_OMEGA}
+            "dt_factor": E.DT_FACTOR, "n_factor": E.N_FACTOR, "snapshots": DEPTH_FIT.snapshots,
+            "deepest": DEPTH_FIT.deepest, "integrator": DEPTH_FIT.integrator,
+            "dt_omega": {DEPTH_FIT.integrator:
+                         INTEGRATORS[DEPTH_FIT.integrator].steps[DEPTH_FIT.name]}}
 
 
 def exponent_formulas() -> dict:
@@ -46,12 +48,13 @@ def exponent_formulas() -> dict:
 
 def figure12_job(p: float, v_i: float, N: int) -> dict:
     """The Fig. 1 snapshots and Fig. 2 leading peaks of the harness's baseline run."""
-    from numerics.plan import front_time
+    from numerics.plan import front_time, make_plan
+    from numerics.purpose import DEPTH_FIT
     from numerics.trajectory import simulate
-    from verification.exponents import harness_scene, reflection_times
+    from verification.exponents import depth_scene, reflection_times
     from verification.observables import measure
 
-    traj = simulate(harness_scene(p, v_i, N))
+    traj = simulate(make_plan(depth_scene(p, v_i, N), DEPTH_FIT))
     obs = measure(traj, reflection_times(traj))
     want = [front_time(traj.scene, f * N) for f in FIG1_DEPTHS]
     rows = sorted({int(np.argmin(np.abs(traj.snapshot_t - t))) for t in want})
@@ -65,11 +68,12 @@ def figure12_job(p: float, v_i: float, N: int) -> dict:
 
 def spectrum_job(ps, ladder) -> dict:
     """Continuum-limit error of the lowest mode against N (frequency and shape)."""
+    from numerics.scene import Scene
     from numerics.spectrum import convergence
 
     out = {}
     for p in ps:
-        fits = {q: convergence(p, ladder, quantity=q) for q in ("omega", "shape")}
+        fits = {q: convergence(Scene(p=p), ladder, quantity=q) for q in ("omega", "shape")}
         out[f"{p:g}"] = {"p": p, "ladder": list(ladder),
                          **{q: {"errors": list(f.errors), "order": f.order,
                                 "constant": f.constant} for q, f in fits.items()}}
@@ -86,16 +90,14 @@ def hankel_job(ps, xs) -> dict:
 
 
 def precision_studies(cache: Cache, quick: bool) -> dict | None:
-    """The work-precision document of verification/precision.py (None where it is absent).
+    """The work-precision document of verification/precision.py.
 
     The full study is used when ``granaudit precision`` has cached it; otherwise the quick
     study is run (after the sweep: its wall times need a quiet machine) and cached under the
     same key as ``granaudit precision --quick``.  A quick report runs none.
     """
-    try:
-        precision = importlib.import_module("verification.precision")
-    except ImportError:
-        return None
+    from verification import precision
+
     for q in (True,) if quick else (False, True):
         hit = cache.get("precision", quick=q, repeat=PRECISION_REPEAT)
         if hit is not None:
