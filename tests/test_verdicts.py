@@ -60,9 +60,9 @@ def test_every_needs_numerics_claim_gets_a_computed_verdict(tmp_path):
     undecided = {cid for cid, r in results.items() if "undecided" in r}
     assert audited["summary"]["needs-numerics"] == len(undecided)
     assert {c["id"] for c in claims if c["verdict"] == "needs-numerics"} == set(results)
-    # only the g = 0 comparison may stay open, and it says why
+    # only the integrator's error may stay open (no work-precision document here), saying why
     kinds = {audit.requests()[cid].kind for cid in undecided}
-    assert kinds <= {"horizontal-chain", "integrator-error"}
+    assert kinds <= {"integrator-error"}
 
 
 def test_requests_are_answered_by_kind_not_by_their_numbers():
@@ -140,9 +140,16 @@ def test_integrator_error_is_read_from_the_work_precision_study():
     assert "undecided" in verdicts._integrator_error(req, None)
 
 
-def test_horizontal_chain_stays_undecided_without_a_g0_scene():
-    req = request("horizontal-chain", [1.5], ["v_max"])
-    assert "g = 0" in verdicts._horizontal_chain(req, {})["undecided"]
+def test_the_conclusion_claims_are_decided_by_one_g0_study():
+    """Both conclusion kinds read the same g = 0 beside g = 1 study (run once), and decide."""
+    verdicts._solitary_wave_study.cache_clear()
+    dispersive = verdicts._dispersive_conserving(request("dispersive-conserving", [1.5],
+                                                         ["v_max"]), {})
+    soliton = verdicts._horizontal_soliton(request("horizontal-soliton", [1.5], ["v_max"]), {})
+    assert verdicts._solitary_wave_study.cache_info().misses == 1
+    assert dispersive["holds"] and dispersive["verdict"] == "holds-with-correction"
+    assert "wall" in dispersive["correction"]
+    assert soliton["holds"] and "q = 0.2" in soliton["evidence"]
 
 
 def test_a_request_without_an_answer_is_refused():

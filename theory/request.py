@@ -16,8 +16,10 @@ transcription) and the comparison; verification/verdicts.py answers each request
   the paper's smallest quoted error;
 * ``leading-signal``: the leading displacement peak is the leading velocity pulse integrated
   over its duration (Fig. 1): A_max ~ v_max T_max, in the fitted exponents;
-* ``horizontal-chain``: the chain without gravity (g = 0) carries a solitary wave of constant
-  speed and shape, the vertical one does not (needs a g = 0 scene).
+* ``dispersive-conserving``: the vertical chain's pulse disperses while energy is conserved
+  and momentum only until the wall (the chain without gravity, g = 0, beside it);
+* ``horizontal-soliton``: the chain without gravity (g = 0) carries a solitary wave of
+  constant speed and shape with Nesterenko's speed law, the vertical one does not.
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 KINDS = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",
-         "exponent-over-p", "impulse-regime", "integrator-error", "horizontal-chain",
+         "exponent-over-p", "impulse-regime", "integrator-error", "dispersive-conserving",
+         "horizontal-soliton",
          "leading-signal")
 
 

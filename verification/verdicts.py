@@ -28,12 +28,15 @@ request is answered by its kind, in the form ``theory.audit.Audit.with_numerics`
   of each velocity signal" (Fig. 1) -> the displacement is the velocity integrated, so the
   leading peaks belong to one pulse when A_max ~ v_max T_max: holds when the fitted exponents
   satisfy e_A = e_v + e_T within Z_BUDGET combined errors;
-* ``horizontal-chain``: needs a g = 0 scene; undecided, with numerics' refusal as the reason,
-  while numerics.scene.Scene refuses g = 0.
+* ``dispersive-conserving`` and ``horizontal-soliton`` (the conclusion): one study of the
+  chain without gravity (g = 0) beside the vertical one (verification/solitary_wave.py) ->
+  the vertical pulse disperses while the horizontal one keeps speed and shape, energy is
+  conserved, momentum only until the wall; V ~ v_m^q with Nesterenko's q.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 from theory.request import NumericRequest
@@ -197,19 +200,30 @@ def _integrator_error(req: NumericRequest, precision: dict | None) -> dict:
         f"quoted error {smallest:g}")}
 
 
-def _horizontal_chain(req: NumericRequest, results) -> dict:
-    from numerics.scene import Scene
+@functools.lru_cache(maxsize=4)
+def _solitary_wave_study(p: float, v_i: float) -> dict:
+    """One g = 0 beside g = 1 study per (p, v_i), shared by the two conclusion claims."""
+    from verification.solitary_wave import solitary_wave_study
 
-    try:
-        Scene(p=req.scenes.p_values[0], g=0.0)
-    except ValueError as exc:
-        return {"undecided": f"no g = 0 scene on this branch ({exc})"}
-    return {"undecided": "a g = 0 scene exists but no answer is wired for it yet"}
+    return solitary_wave_study(p=p, v_i=v_i)
+
+
+def _dispersive_conserving(req: NumericRequest, results) -> dict:
+    from verification.solitary_wave import dispersive_answer
+
+    return dispersive_answer(_solitary_wave_study(req.scenes.p_values[0], req.scenes.v_i))
+
+
+def _horizontal_soliton(req: NumericRequest, results) -> dict:
+    from verification.solitary_wave import no_soliton_answer
+
+    return no_soliton_answer(_solitary_wave_study(req.scenes.p_values[0], req.scenes.v_i))
 
 
 ANSWERS = {"fit": _fit, "agreement-up-to": _fig3_fit, "deviation-at-large-p": _fig3_deviation,
            "cause-is-nonlinearity": _fig3_cause, "impulse-regime": _impulse_regime,
-           "horizontal-chain": _horizontal_chain, "leading-signal": _leading_signal}
+           "dispersive-conserving": _dispersive_conserving,
+           "horizontal-soliton": _horizontal_soliton, "leading-signal": _leading_signal}
 NEEDS_PRECISION = {"integrator-error": _integrator_error}
 
 

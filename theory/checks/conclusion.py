@@ -26,15 +26,16 @@ def _momentum() -> Derivation:
     return d
 
 
-def _horizontal(c, claims, what: str):
-    req = NumericRequest("horizontal-chain", ("v_max",), scenes(claims, (M.HERTZ_P,)))
+def _horizontal(c, claims, kind: str, what: str):
+    req = NumericRequest(kind, ("v_max",), scenes(claims, (M.HERTZ_P,)))
     return verdict(c, "needs-numerics", what, rules=("compare",), request=req,
                    derivation=_momentum())
 
 
 @check("conclusion:dispersive")
 def _dispersive(c, claims):
-    return _horizontal(c, claims, "energy is conserved by eq. 1; the momentum of the chain "
+    return _horizontal(c, claims, "dispersive-conserving",
+                       "energy is conserved by eq. 1; the momentum of the chain "
                        "changes by N m g - F_w (gravity and the wall): the momentum of the pulse "
                        "is conserved only until it reaches the wall; that the dispersion comes "
                        "from gravity needs the chain without it (g = 0) beside the vertical one")
@@ -42,7 +43,8 @@ def _dispersive(c, claims):
 
 @check("conclusion:no-soliton")
 def _no_soliton(c, claims):
-    return _horizontal(c, claims, "a horizontal chain (g = 0, no precompression) must carry a "
+    return _horizontal(c, claims, "horizontal-soliton",
+                       "a horizontal chain (g = 0, no precompression) must carry a "
                        "solitary wave of constant speed and shape, its speed growing with its "
                        "amplitude as in Nesterenko's theory, while the vertical chain's pulse "
                        "spreads; decided by simulating both (harness)")
