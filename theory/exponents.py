@@ -22,6 +22,7 @@ from theory.bessel import eq6_coefficients, match_bessel
 from theory.claims import by_id
 from theory.grain_velocity import frequency_relation, period_and_wavelength, solve_exponents
 from theory.lattice_dispersion import exponents as _lattice
+from theory.leading_pulse import exponents as _leading_pulse
 
 NAMES = ("displacement", "grain_velocity", "phase_velocity", "frequency", "period", "wavelength")
 
@@ -64,7 +65,8 @@ def lattice_dispersion_exponents() -> dict[str, sp.Expr]:
     return _lattice(chain["mode"].amplitude_exponent, chain["phase"].exponent)
 
 
-SETS = {"paper": paper_exponents, "lattice-dispersion": lattice_dispersion_exponents}
+SETS = {"paper": paper_exponents, "lattice-dispersion": lattice_dispersion_exponents,
+        "leading-pulse": _leading_pulse}  # theory/leading_pulse.py: the excited spectrum
 
 
 def exponent(name: str, which: str = "paper") -> sp.Expr:
