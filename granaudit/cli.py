@@ -18,6 +18,7 @@ SUBCOMMANDS = {
     "spectrum": "discrete against continuum normal modes [HJK eqs. 3, 5]",
     "exponents": "fitted depth exponents of one scene, with errors, against theory",
     "sweep": "exponents over ranges of p and v_i",
+    "depth": "running exponents against depth and the exponents as h -> infinity",
     "check-formula": "a candidate exponent formula in p against simulations",
     "precision": "speed against error of every numerical method",
     "report": "the whole audit as LaTeX (and PDF where TeX is installed)",
