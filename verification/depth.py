@@ -23,13 +23,27 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from numerics.plan import default_record, front_time
 from numerics.scene import Scene
+from numerics.trajectory import simulate
+from theory.leading_pulse import correction_exponent
+from verification.cache import json_safe
+from verification.exponents import (
+    DT_FACTOR,
+    INTEGRATOR,
+    harness_scene,
+    reflection_times,
+    subsampled,
+    theory_exponents,
+    verdict,
+)
 from verification.fits import FitError, fit_power_law
+from verification.observables import READINGS, measure
 
 H_MIN = 10.0  # past the top's transient (the first grains are not yet a pulse)
 TOP = 1 / 2  # of N: well before the wall's echo can reach the recorded grains
@@ -198,8 +212,6 @@ def series_sets(obs: dict) -> dict:
 
     ``obs``: {"base", "resolution", "dt"} -> Observables; the base is the first reading.
     """
-    from verification.observables import READINGS
-
     out = {}
     for name, readings in READINGS.items():
         base = obs["base"].series(name, readings[0])
@@ -211,8 +223,6 @@ def series_sets(obs: dict) -> dict:
 
 def theory_table(p: float) -> dict:
     """{theory set: {observable: exponent}} at p, through theory's bridge (lambdify)."""
-    from verification.exponents import theory_exponents
-
     table: dict = {}
     for name, by_set in theory_exponents(p).items():
         for which, value in by_set.items():
@@ -222,8 +232,6 @@ def theory_table(p: float) -> dict:
 
 def verdicts(asym: dict, theory: dict) -> dict:
     """{observable: {theory set: {z, verdict}}}, z = (X_inf - theory) / err."""
-    from verification.exponents import verdict
-
     out: dict = {}
     for name, fit in asym.items():
         for which, values in theory.items():
@@ -250,16 +258,6 @@ def analyse(N: int, sets: dict, w_theory: float) -> tuple[dict, dict]:
 def observe(p: float, v_i: float, N: int, integrator: str | None = None,
             progress=None) -> dict:
     """Simulate the baseline and the dt variant and measure: {scene, plan, obs, drift}."""
-    from numerics.trajectory import simulate
-    from verification.exponents import (
-        DT_FACTOR,
-        INTEGRATOR,
-        harness_scene,
-        reflection_times,
-        subsampled,
-    )
-    from verification.observables import measure
-
     windows(N)  # validates N before any work
     base = depth_scene(harness_scene(p, v_i, N, integrator or INTEGRATOR))
     runs = {"base": simulate(base)}
@@ -278,10 +276,6 @@ def observe(p: float, v_i: float, N: int, integrator: str | None = None,
 def study(p: float, v_i: float, N: int, integrator: str | None = None,
           progress=None) -> dict:
     """The `granaudit depth` document (see module doc); ``progress(done, total)`` per run."""
-    import time
-
-    from theory.leading_pulse import correction_exponent
-
     start = time.perf_counter()
     measured = observe(p, v_i, N, integrator, progress)
     base, plan = measured["scene"], measured["plan"]
@@ -306,8 +300,6 @@ def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dic
         hit = cache.get(JOB, p=float(p), v_i=float(v_i), N=int(N))
         if hit is not None:
             return hit | {"cached": True}
-    from verification.cache import json_safe
-
     doc = json_safe(study(p, v_i, N, progress=progress))
     if cache is not None:
         cache.put(JOB, doc, p=float(p), v_i=float(v_i), N=int(N))
