@@ -59,7 +59,11 @@ def main(argv: list[str] | None = None) -> int:
 
     argv = sys.argv[1:] if argv is None else list(argv)
     command = next((a for a in argv if a in SUBCOMMANDS), None)
-    args = build_parser(command).parse_args(argv)
+    parser = build_parser(command)
+    args, extra = parser.parse_known_args(argv)
+    if extra and not getattr(args, "_takes_extra", False):
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    args._extra = extra  # check-formula: a formula starting with '-' looks like an option
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         return args._run(args)

@@ -292,3 +292,50 @@ def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dic
     if cache is not None:
         cache.put(JOB, doc, p=float(p), v_i=float(v_i), N=int(N))
     return doc | {"cached": False}
+
+
+def _study_job(p: float, v_i: float, N: int, cache) -> dict:
+    """One depth study in a worker (top level: any executor can pickle it); a run that
+    fails gives its scene and the reason instead (not cached), the others still count."""
+    from numerics.trajectory import NumericalFailure
+
+    try:
+        return cached_study(p, v_i, N, cache)
+    except NumericalFailure as exc:
+        return {"scene": {"p": p, "v_i": v_i, "N": N}, "failed": " ".join(str(exc).split()),
+                "cached": False}
+
+
+def depth_sweep(ps, v_i: float, N: int, cache=None, executor=None, progress=None) -> list:
+    """``cached_study`` at every p, in order; the studies the cache lacks run in parallel
+    (a process pool over the local cores unless ``executor`` is given)."""
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    windows(N)
+    for p in ps:  # bad input and runs beyond this machine are refused before any work
+        make_plan(Scene(p=float(p), v_i=float(v_i), N=int(N),
+                        integrator=DEPTH_STUDY.integrator), DEPTH_STUDY)
+    results = [cache.get(JOB, p=float(p), v_i=float(v_i), N=int(N)) if cache else None
+               for p in ps]
+    results = [r | {"cached": True} if r is not None else None for r in results]
+    pending = [i for i, r in enumerate(results) if r is None]
+    if progress:
+        progress(len(ps) - len(pending), len(ps))
+    if not pending:
+        return results
+    own = executor is None
+    if own:
+        import os
+
+        executor = ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1))
+    try:
+        futures = {executor.submit(_study_job, float(ps[i]), float(v_i), int(N), cache): i
+                   for i in pending}
+        for done, future in enumerate(as_completed(futures), len(ps) - len(pending) + 1):
+            results[futures[future]] = future.result()
+            if progress:
+                progress(done, len(ps))
+    finally:
+        if own:
+            executor.shutdown(wait=True, cancel_futures=True)
+    return results

@@ -1,4 +1,5 @@
-"""A user's candidate exponent formula in p, parsed without eval.
+"""A user's candidate exponent formula in p, parsed without eval, and held against measured
+exponents at a depth: as h -> infinity from depth studies, or fitted at one chain length.
 
 The text is parsed by Python's ``ast`` into a tree, every node is checked against a
 small grammar (numbers, the name p, + - * / **, parentheses, and a few functions), and
@@ -9,6 +10,8 @@ executed: ``__import__``, attributes, lambdas, subscripts, keywords are refused.
 from __future__ import annotations
 
 import ast
+import math
+from dataclasses import dataclass
 
 import sympy as sp
 
@@ -69,3 +72,179 @@ def parse_formula(text: str) -> sp.Expr:
     if expr.free_symbols - {P}:
         raise ValueError("formula may depend on p only")
     return expr
+
+
+# ---------------------------------------------------------------------------------------
+# A candidate formula against measured exponents, at a depth (design.md: the paper's laws
+# are statements as h -> infinity; a fit at one chain length decides only that chain).
+# ---------------------------------------------------------------------------------------
+
+PAPER_N = 2000  # the paper's chain: fits over its window, as the sweeps
+ASYMPTOTIC_N = 32000  # the depth studies' default: five p in well under a minute cold
+ASYMPTOTIC_VI = 1e-3  # the depth study's impulse (granaudit depth's default)
+PAPER_VI = 0.1  # the fits' impulse (granaudit exponents' default)
+
+
+@dataclass(frozen=True)
+class Depth:
+    """Where a formula is decided: ``asymptotic`` (X_inf from depth studies of N grains) or
+    ``fit`` (fits over [N/100, N/2] at N; ``paper`` is N = PAPER_N)."""
+
+    mode: str
+    N: int
+    label: str
+
+    def to_dict(self) -> dict:
+        what = (f"exponent as h -> infinity (correction-to-scaling fit, depth studies of "
+                f"N = {self.N})" if self.mode == "asymptotic" else
+                f"power-law fit over h in [N/100, N/2] at N = {self.N}")
+        return {"depth": self.label, "mode": self.mode, "N": self.N, "what": what}
+
+
+def parse_depth(text, N: int | None = None) -> Depth:
+    """``asymptotic`` (studies of N grains, default ASYMPTOTIC_N), ``paper`` or an integer."""
+    text = str(text).strip()
+    if text == "asymptotic":
+        return Depth("asymptotic", ASYMPTOTIC_N if N is None else int(N), "asymptotic")
+    if N is not None:
+        raise ValueError(f"--N sets the depth studies' length; with --depth {text} the "
+                         "depth itself is the chain length")
+    if text == "paper":
+        return Depth("fit", PAPER_N, "paper")
+    try:
+        n = int(text)
+    except ValueError:
+        raise ValueError(f"--depth must be asymptotic, paper or an integer N, got {text!r}"
+                         ) from None
+    return Depth("fit", n, str(n))
+
+
+def _fit_rows(results: list[dict]) -> dict:
+    out: dict = {}
+    for r in results:
+        for name, o in r.get("observables", {}).items():
+            err = math.hypot(o["stat_err"], o["sys_err"])
+            out.setdefault(name, []).append({"p": r["scene"]["p"], "measured": o["exponent"],
+                                             "err": err, "deepest": None})
+    return out
+
+
+def _asymptotic_rows(docs: list[dict]) -> dict:
+    out: dict = {}
+    for d in docs:
+        for name, fit in d.get("asymptotic", {}).items():
+            deep = d["local"][name][-1]
+            out.setdefault(name, []).append({
+                "p": d["scene"]["p"], "measured": fit["exponent"], "err": fit["err"],
+                "method": fit["method"],
+                "deepest": {k: deep[k] for k in ("h", "exponent", "err")}})
+    return out
+
+
+def _failures(docs: list[dict]) -> list[dict]:
+    return [{"p": d["scene"]["p"], "reason": d["failed"]} for d in docs if "failed" in d]
+
+
+def measured(ps, v_i: float, depth: Depth, cache=None, progress=None) -> dict:
+    """{"rows": {observable: [{p, measured, err, deepest}]}, "failed": [{p, reason}]}:
+    every observable at every p, at ``depth`` (cached like sweeps)."""
+    if depth.mode == "asymptotic":
+        from verification.depth import depth_sweep
+
+        docs = depth_sweep(ps, v_i, depth.N, cache, progress=progress)
+        return {"rows": _asymptotic_rows(docs), "failed": _failures(docs)}
+    from verification.exponents import depth_scene
+    from verification.sweep import sweep_scenes
+
+    results = sweep_scenes([depth_scene(p, v_i, depth.N) for p in ps], cache=cache,
+                           progress=progress)
+    return {"rows": _fit_rows(results), "failed": _failures(results)}
+
+
+def candidate_values(expr: sp.Expr, ps) -> list[float]:
+    """The candidate exponent at each p, through theory's bridge; not finite: ValueError."""
+    from theory.exponents import lambdify_exponent
+
+    fn = lambdify_exponent(expr)
+    out = []
+    for p in ps:
+        try:
+            value = float(fn(float(p)))
+        except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+            value = math.nan
+        if not math.isfinite(value):
+            raise ValueError(f"formula {expr} has no finite real value at p = {p:g}")
+        out.append(value)
+    return out
+
+
+def compare(expr: sp.Expr, rows: list[dict]) -> dict:
+    """Points with z = (measured - candidate) / err, the worst point, and the verdict
+    (|z| within theory.verdict's Z_BUDGET at every p: agrees)."""
+    from theory.verdict import Z_BUDGET
+
+    if not rows:
+        raise ValueError("no measured point to compare with")
+    want = candidate_values(expr, [r["p"] for r in rows])
+    points = []
+    for r, c in zip(rows, want, strict=True):
+        z = (r["measured"] - c) / r["err"] if r["err"] > 0 else math.nan
+        points.append(r | {"candidate": c, "z": z})
+    worst = max(points, key=lambda r: abs(r["z"]) if math.isfinite(r["z"]) else math.inf)
+    fails = not math.isfinite(worst["z"]) or abs(worst["z"]) > Z_BUDGET
+    return {"formula": str(expr), "budget_z": Z_BUDGET, "points": points, "worst": worst,
+            "verdict": "disagrees" if fails else "agrees"}
+
+
+def known_formulas(path=None) -> list[dict]:
+    """Every formula the project knows (theory/exponents.py SETS, per observable), plus a
+    user's file of lines ``name observable expr`` ('#' starts a comment)."""
+    from theory.exponents import OBSERVABLE_EXPONENTS, SETS
+
+    out = [{"name": which, "observable": obs, "formula": table()[exp], "source": "theory"}
+           for which, table in SETS.items() for obs, exp in OBSERVABLE_EXPONENTS.items()]
+    if path is None:
+        return out
+    import pathlib
+
+    try:
+        lines = pathlib.Path(path).read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ValueError(f"--formulas: cannot read {path}: {exc}") from None
+    for number, line in enumerate(lines, 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        parts = line.split(maxsplit=2)
+        if len(parts) != 3 or parts[1] not in OBSERVABLE_EXPONENTS:
+            raise ValueError(f"--formulas {path}:{number}: want 'name observable expr' with "
+                             f"observable one of {', '.join(OBSERVABLE_EXPONENTS)}")
+        try:
+            expr = parse_formula(parts[2])
+        except ValueError as exc:
+            raise ValueError(f"--formulas {path}:{number}: {exc}") from None
+        out.append({"name": parts[0], "observable": parts[1], "formula": expr,
+                    "source": str(path)})
+    return out
+
+
+def rank(formulas: list[dict], by_depth: dict[str, dict]) -> dict:
+    """{observable: [entry, ...]}, each formula's worst |z| at every depth, best first
+    (ranked by the first depth's worst |z|); ``by_depth``: {label: measured(...)}."""
+    out: dict = {}
+    first = next(iter(by_depth))
+    for f in formulas:
+        entry = {"name": f["name"], "formula": str(f["formula"]), "source": f["source"],
+                 "depths": {}}
+        for label, m in by_depth.items():
+            doc = compare(f["formula"], m["rows"][f["observable"]])
+            w = doc["worst"]
+            entry["depths"][label] = {"worst_p": w["p"], "z": w["z"],
+                                      "abs_z": abs(w["z"]), "verdict": doc["verdict"]}
+        out.setdefault(f["observable"], []).append(entry)
+
+    def key(e):
+        z = e["depths"][first]["abs_z"]
+        return z if math.isfinite(z) else math.inf
+
+    return {obs: sorted(entries, key=key) for obs, entries in out.items()}
