@@ -25,7 +25,9 @@ def test_sweep_json_is_a_list_with_regimes(capsys, tmp_path):
 
 
 def test_check_formula_exit_codes(capsys, tmp_path):
-    args = ["--observable", "A_max", "--p", "1.5:2:2", "--N", "300", "--cache-dir", str(tmp_path)]
+    # --depth 300: fits at N = 300 (what --N 300 meant before the asymptotic default)
+    args = ["--observable", "A_max", "--p", "1.5:2:2", "--depth", "300", "--cache-dir",
+            str(tmp_path)]
     assert main(["check-formula", "5", *args]) == 1
     assert "worst p" in capsys.readouterr().out
     assert main(["exponents", "--p", "1.5", "--N", "300", "--json"]) == 0

@@ -38,3 +38,31 @@ def test_resimulated_exponents_stay_inside_their_error_bars(row):
         now = doc["observables"][name]["exponent"]
         bar = math.hypot(pinned["stat_err"], pinned["sys_err"])
         assert abs(now - pinned["exponent"]) <= bar, (name, now, pinned["exponent"], bar)
+
+
+ASYMPTOTIC = GOLDEN["asymptotic"]
+
+
+def test_asymptotic_anchors_say_how_they_were_made():
+    assert ASYMPTOTIC["made_by"].startswith("python tests/golden/make_exponents.py")
+    assert [r["p"] for r in ASYMPTOTIC["grid"]] == [1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0]
+    for row in ASYMPTOTIC["grid"]:
+        assert "failed" in row or all(o["err"] > 0 for o in row["observables"].values())
+
+
+def test_resimulated_extrapolation_stays_inside_its_error_bar():
+    """The reduced study (p = 3/2, N = 8000, seconds) re-simulated: X_inf within the pinned
+    error; and the pinned reduced X_inf agrees with the deep one (N = 1e5) within the budget."""
+    from theory.verdict import Z_BUDGET
+    from verification.depth import study
+
+    pinned = ASYMPTOTIC["reduced"]
+    doc = study(pinned["p"], pinned["v_i"], pinned["N"])
+    deep = next(r for r in ASYMPTOTIC["grid"] if r["p"] == pinned["p"])
+    for name, o in pinned["observables"].items():
+        now = doc["asymptotic"][name]["exponent"]
+        assert abs(now - o["exponent"]) <= o["err"], (name, now, o["exponent"], o["err"])
+        d = deep["observables"][name]
+        # two depths of one extrapolation: consistent within the project's z budget
+        gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
+        assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)

@@ -312,9 +312,11 @@ def depth_sweep(ps, v_i: float, N: int, cache=None, executor=None, progress=None
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     windows(N)
+    from numerics import budget
+
     for p in ps:  # bad input and runs beyond this machine are refused before any work
-        make_plan(Scene(p=float(p), v_i=float(v_i), N=int(N),
-                        integrator=DEPTH_STUDY.integrator), DEPTH_STUDY)
+        scene = Scene(p=float(p), v_i=float(v_i), N=int(N), integrator=DEPTH_STUDY.integrator)
+        budget.check(scene, make_plan(scene, DEPTH_STUDY))
     results = [cache.get(JOB, p=float(p), v_i=float(v_i), N=int(N)) if cache else None
                for p in ps]
     results = [r | {"cached": True} if r is not None else None for r in results]

@@ -1,0 +1,32 @@
+"""Property: at random rational p in (1, 5/2], the leading-pulse laws (theory/leading_pulse.py)
+agree with the depth study's exponents as h -> infinity, within the study's errors.
+
+Depth: N = 32000, check-formula's default (a study of two runs, 1.4-3 s; eight examples,
+15 s here, so not marked slow), the deepest the default suite can afford.  p = 1 itself is left
+out: there the depth study's dt variant (pefrl at 2 dt, dt omega_max = 2.4) is unstable and
+the study refuses (NumericalFailure), which tests/golden/exponents.json records.
+"""
+
+from fractions import Fraction
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from theory.exponents import OBSERVABLE_EXPONENTS, SETS
+from verification.depth import study
+from verification.formula import ASYMPTOTIC_VI, compare
+
+N = 32000
+P = st.fractions(min_value=Fraction(9, 8), max_value=Fraction(5, 2), max_denominator=8)
+
+
+@settings(max_examples=8)  # 1.4-3 s each: the profile's derandomization, fewer examples
+@given(p=P)
+def test_leading_pulse_laws_agree_with_the_depth_study(p):
+    doc = study(float(p), ASYMPTOTIC_VI, N)
+    laws = SETS["leading-pulse"]()
+    for obs, name in OBSERVABLE_EXPONENTS.items():
+        fit = doc["asymptotic"][obs]
+        row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
+        out = compare(laws[name], [row])
+        assert out["verdict"] == "agrees", (obs, out["worst"])
