@@ -143,7 +143,8 @@ def _known(args) -> int:
             for obs, entries in ranking.items() for e in entries]
     emit_table(f"known formulas, worst |z| over p = {', '.join(f'{p:g}' for p in ps)} "
                "(--json: the formulas)",
-               ["observable", "formula", *(d.label for d in depths)], rows)
+               ["observable", "formula", *(f"{d.label} (N {d.N}, v_i {by_depth[d.label]['v_i']:g})"
+                                            for d in depths)], rows)
     return 1 if failed else 0
 
 
