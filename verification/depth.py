@@ -5,8 +5,8 @@ as h -> infinity) [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
 Local exponent: the power-law slope (verification/fits.py) over ``[h0, 10 h0]``, windows
 geometric from h = H_MIN up to ``TOP N``, at least MIN_WINDOWS of them.  Its error is the
 regression error with, in quadrature, the largest shift of that slope under each of: the
-other readings of the paper's definition, half the recording resolution, and DT_FACTOR x dt
-(as verification/exponents.py; the chain-length variation is what the asymptotic fit is for).
+other readings of the paper's definition (DEPTH_READINGS), half the recording resolution, and
+DT_VARIANT x dt (the chain-length variation is what the asymptotic fit is for).
 
 Asymptotic exponent: ``X_eff(h) = X_inf + C h^-w``, integrated, is
 ``ln X = a + X_inf ln h - (C/w) h^-w``, fitted linearly by least squares on all points in
@@ -35,7 +35,6 @@ from numerics.trajectory import simulate
 from theory.leading_pulse import correction_exponent
 from verification.cache import json_safe
 from verification.exponents import (
-    DT_FACTOR,
     reflection_times,
     subsampled,
     theory_exponents,
@@ -52,6 +51,17 @@ WINDOWS_PER_DECADE = 4  # window starts per decade beyond the minimum
 H_MIN_VARIANTS = (3.0, 10.0)  # x H_MIN: the lower end of the asymptotic fit raised
 W_GRID = tuple(np.round(np.geomspace(0.05, 2.0, 60), 6))  # free-w profile
 MIN_N = int(2 * WINDOW * H_MIN)  # one decade above H_MIN must fit below TOP N
+# half the step: the issue's test of the step at depth; twice the depth-study step
+# (dt omega_max = 2.4) is past pefrl's stable range on the harmonic chain (p = 1: energy
+# drift 1e-2 at N = 1e6), so doubling would measure the instability, not the step's error
+DT_VARIANT = 0.5
+# A_max "largest" (the largest displacement before the wall's echo) is left out: a depth
+# study records each grain only while its pulse passes, and behind the pulse the
+# displacement keeps rising towards the plateau the impulse's momentum leaves (p -> 1), so
+# that reading measures the recording window, not the pulse (p = 1.25, N = 1e5: local
+# slope +0.26 against -0.062 for "first" in the deepest decade)
+DEPTH_READINGS = {name: tuple(r for r in readings if (name, r) != ("A_max", "largest"))
+                  for name, readings in READINGS.items()}
 
 
 @dataclass(frozen=True)
@@ -200,7 +210,7 @@ def series_sets(obs: dict) -> dict:
     ``obs``: {"base", "resolution", "dt"} -> Observables; the base is the first reading.
     """
     out = {}
-    for name, readings in READINGS.items():
+    for name, readings in DEPTH_READINGS.items():
         base = obs["base"].series(name, readings[0])
         variants = [obs["base"].series(name, r) for r in readings[1:]]
         variants += [obs[k].series(name, readings[0]) for k in ("resolution", "dt")]
@@ -251,7 +261,7 @@ def observe(p: float, v_i: float, N: int, integrator: str | None = None,
     runs = {"base": simulate(plan)}
     if progress:
         progress(1, 2)
-    runs["dt"] = simulate(make_plan(dataclasses.replace(base, dt=DT_FACTOR * plan.dt),
+    runs["dt"] = simulate(make_plan(dataclasses.replace(base, dt=DT_VARIANT * plan.dt),
                                     DEPTH_STUDY))
     if progress:
         progress(2, 2)
