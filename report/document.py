@@ -16,6 +16,7 @@ from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
+from report import depth as D
 from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
@@ -116,7 +117,8 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                          _min_digits(bundle.hankel))
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
-    return [verdicts, exponents, systematic, counts, orders, digits, times]
+    depth = D.write_tables(bundle, folder) if getattr(bundle, "depth", None) else []
+    return [verdicts, exponents, systematic, counts, orders, digits, times, *depth]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -231,6 +233,8 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
         "spectrum": (F.spectrum_convergence, (bundle.spectrum,)),
         "hankel": (F.hankel_accuracy, (bundle.hankel,)),
     }  # each function writes figures/<F.STEMS[fn]>.pdf
+    if getattr(bundle, "depth", None):
+        jobs["depth"] = (D.running_exponents, (bundle.depth,))
     out, parts = {}, []
     # drawing costs seconds per figure: one process per core, the work-precision diagrams
     # (several seconds each) first and one per job
@@ -270,6 +274,9 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "derivations": holding_derivations(claims),
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
+        "depth_rows": D.asymptotic_rows(bundle.depth) if getattr(bundle, "depth", None) else [],
+        "depth_changes": D.change_rows(bundle) if getattr(bundle, "depth", None) else [],
+        "depth_found": D.synthesis(bundle) if getattr(bundle, "depth", None) else None,
         "counts": _verdict_counts(bundle), "total": len(claims),
         "figs": figs, "exponent_rows": exponent_rows(bundle), "wp": wp, "wp_note": wp_note,
         "prov": bundle.provenance, "timings": _timing_rows(bundle, extra_times),

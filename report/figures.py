@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import inspect
 import io
 import json
 import pathlib
@@ -31,7 +32,8 @@ VERDICT_COLORS = FIT_HEX
 DPI = 150
 STEMS = {"snapshots": "fig1_snapshots", "leading_peaks": "fig2_leading_peaks",
          "exponents_vs_p": "fig3_exponents", "regime_map": "regime_map",
-         "spectrum_convergence": "spectrum_convergence", "hankel_accuracy": "hankel_accuracy"}
+         "spectrum_convergence": "spectrum_convergence", "hankel_accuracy": "hankel_accuracy",
+         "running_exponents": "depth_running_exponents"}  # the last: report/depth.py
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7,
                      "figure.dpi": DPI,
                      "axes.formatter.use_mathtext": False, "savefig.bbox": None})
@@ -285,8 +287,11 @@ def hankel_accuracy(hankel: dict, folder: pathlib.Path) -> Figure:
 
 # --- reuse of drawn figures ------------------------------------------------------------------
 
-def _key(name: str, args) -> str:
+def _key(name: str, args, fn=None) -> str:
+    """The figure's data and the code that draws it (this module and ``fn``'s)."""
     source = pathlib.Path(__file__).read_bytes()
+    if fn is not None:
+        source += pathlib.Path(inspect.getfile(fn)).read_bytes()
     payload = json.dumps([name, args, matplotlib.__version__], sort_keys=True, default=str)
     return hashlib.sha256(source + payload.encode()).hexdigest()[:24]
 
@@ -297,7 +302,7 @@ def draw(name: str, fn, args: tuple, folder: pathlib.Path,
     data were drawn by the same code before (drawing costs seconds, copying nothing)."""
     if cache is None:
         return fn(*args, folder)
-    key = _key(name, args)
+    key = _key(name, args, fn)
     stored = {ext: cache / f"{name}-{key}.{ext}" for ext in ("pdf", "png", "csv")}
     fig = Figure(name, f"figures/{name}.pdf", f"figures/{name}.png", f"data/{name}.csv")
     if all(p.exists() for p in stored.values()):

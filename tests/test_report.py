@@ -16,7 +16,7 @@ import pytest
 from report.build import pdf_text, tex_available
 
 FIGURES = ("fig1_snapshots", "fig2_leading_peaks", "fig3_exponents", "regime_map",
-           "spectrum_convergence", "hankel_accuracy")
+           "spectrum_convergence", "hankel_accuracy", "depth_running_exponents")
 HOSTILE = r"a_b & 100% $x$ \input{injected}"
 MARKER = "INJECTED-MARKER-5Q7Z"
 
@@ -71,6 +71,9 @@ def test_quick_report_writes_tex_figures_and_data(quick):
     assert sum(doc["summary"].values()) == len(
         (out / "data" / "verdicts.csv").read_text().splitlines()) - 1
     assert not [p for p in out.rglob("*.tmp")], "half-written files left behind"
+    # issue 12 section 4: the depth study's tables behind the section
+    for name in ("depth_asymptotic", "depth_verdict_changes"):
+        assert len((out / "data" / f"{name}.csv").read_text().splitlines()) > 1, name
 
 
 @pytest.mark.slow
@@ -85,7 +88,7 @@ def test_quick_report_pdf_has_the_verdict_table_and_figures(quick):
     assert "Verdicts, claim by claim" in text
     assert "# claim where in the paper verdict" in text
     assert "Verdict counts" in text
-    for n in range(1, 7):
+    for n in range(1, 8):
         assert f"Figure {n}:" in text, n
     assert "Reproduction of the paper's Fig. 1" in text
     assert "Reproduction of the paper's Fig. 2" in text
@@ -95,6 +98,11 @@ def test_quick_report_pdf_has_the_verdict_table_and_figures(quick):
 
     assert text.count(DEFAULT_TITLE) == 1
     assert "Synthesis" in text and "Findings" in text and "Conclusion" in text
+    # the depth study: its section, figure, tables and the synthesis's paragraph
+    assert "Asymptotic verdicts: the depth study" in text
+    assert "Running exponents d ln X/d ln h against depth h" in text
+    assert "Exponents as h → ∞" in text and "How the verdicts of the exponent claims" in text
+    assert "What the depth study found." in text and "reused from the cache" in text
 
 
 @pytest.mark.slow

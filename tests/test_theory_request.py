@@ -64,5 +64,10 @@ def test_scene_numbers_come_from_the_transcription():
 def test_every_kind_but_the_symbolic_one_is_asked_by_some_claim():
     from theory.audit import run_audit
 
-    asked = {r.kind for r in run_audit().requests().values()}
+    from theory.request import asymptotic_requests
+
+    audit = run_audit()
+    asked = {r.kind for r in audit.requests().values()}
+    # the asymptotic kind is asked beside the verdict at the paper's depth, of exponent claims
+    asked |= {r.kind for r in asymptotic_requests(audit.verdicts).values()}
     assert asked == set(KINDS) - {"exponent-over-p"}

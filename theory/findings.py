@@ -33,7 +33,19 @@ FINDINGS = {
         "exponent equations are dependent and fix no exponent; the paper's exponents follow "
         "from its subdominant term; where they are right, the lattice-dispersion "
         "re-derivation, not the paper's algebra, is what gives them"),
+    "depth-coincidence": Finding(
+        "Agreement at the paper's depth that does not survive h -> infinity",
+        "At the paper's depth (N = 2000, fits over h up to 1000) the simulations confirm these "
+        "exponent claims, but "
+        "the depth study's exponents as h -> infinity (running exponents extrapolated with a "
+        "correction-to-scaling fit) do not bear them out at some or all of their p: the "
+        "agreement is a coincidence of depth, the running exponents still moving at h ~ 1000"),
 }
+# a coincidence of depth: a claim decided by the simulations at the paper's depth (its request
+# one of these kinds) that holds there, while its asymptotic verdict says it does not hold
+DECIDED_AT_DEPTH = ("fit", "agreement-up-to", "deviation-at-large-p")
+RIGHT_AT_DEPTH = ("holds", "holds-with-tension")
+WRONG_AS_H_INF = ("fails", "regime-limited")
 
 
 def findings_json(verdicts) -> list[dict]:
@@ -44,3 +56,16 @@ def findings_json(verdicts) -> list[dict]:
         if ids:
             out.append({"name": name, "title": f.title, "about": f.about, "claims": ids})
     return out
+
+
+def depth_coincidence(rows: list[dict]) -> dict | None:
+    """The depth-coincidence finding, computed from the two verdicts of each claim row of the
+    audit JSON (``verdict``: at the paper's depth; ``asymptotic["verdict"]``: as h -> oo);
+    None where no claim shows it."""
+    ids = [r["id"] for r in rows if r["verdict"] in RIGHT_AT_DEPTH
+           and (r.get("request") or {}).get("kind") in DECIDED_AT_DEPTH
+           and (r.get("asymptotic") or {}).get("verdict") in WRONG_AS_H_INF]
+    if not ids:
+        return None
+    f = FINDINGS["depth-coincidence"]
+    return {"name": "depth-coincidence", "title": f.title, "about": f.about, "claims": ids}

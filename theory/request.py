@@ -19,7 +19,11 @@ transcription) and the comparison; verification/verdicts.py answers each request
 * ``dispersive-conserving``: the vertical chain's pulse disperses while energy is conserved
   and momentum only until the wall (the chain without gravity, g = 0, beside it);
 * ``horizontal-soliton``: the chain without gravity (g = 0) carries a solitary wave of
-  constant speed and shape with Nesterenko's speed law, the vertical one does not.
+  constant speed and shape with Nesterenko's speed law, the vertical one does not;
+* ``asymptotic-exponent``: an exponent claim's law as h -> infinity (design.md: the laws are
+  statements as h -> infinity): the exponents X_inf of its observables at its p values, from
+  depth studies (verification/depth.py), against the paper's law and the alternatives.
+  ``asymptotic_requests`` makes one per exponent claim, beside its request at the paper's depth.
 """
 
 from __future__ import annotations
@@ -28,8 +32,27 @@ from dataclasses import asdict, dataclass
 
 KINDS = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",
          "exponent-over-p", "impulse-regime", "integrator-error", "dispersive-conserving",
-         "horizontal-soliton",
-         "leading-signal")
+         "horizontal-soliton", "leading-signal", "asymptotic-exponent")
+
+ASSERTS = ("law", "deviation")
+# the kinds whose claims assert depth exponents: each also gets an asymptotic-exponent request
+EXPONENT_KINDS = ("fit", "agreement-up-to", "deviation-at-large-p", "exponent-over-p")
+# exponent claims without a request at the paper's depth (their verdict is symbolic): the
+# observables whose exponents they assert, judged over DEPTH_P
+EXPONENT_CLAIMS = {
+    "abstract:displacement": ("A_max",), "abstract:grain-velocity": ("v_max",),
+    "abstract:combinations": ("T_max", "N_lead"), "eq10": ("A_max",),
+    "text:wavelength-independent-of-p": ("N_lead",),
+    "text:fit-agreement": ("A_max", "v_max", "T_max", "N_lead"),
+    "text:fig2-caption": ("A_max", "v_max"),
+}
+FIT_AGREEMENT_P = {"text:fit-agreement": (1.5,), "text:fig2-caption": (1.5,)}  # the text's p
+# the depth study's p grid for claims over all p (issue 12's list: p = 1 exact, p = 3
+# logarithmic, and the large p of Fig. 3's deviation)
+DEPTH_P = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)
+# the weak impulse of the laws (text:weak-impulse; the chain linear to ~1e-5), and the depth
+# the laws ask for: as deep as a study can afford (verification may run shallower and says so)
+DEPTH_VI, DEPTH_N = 1e-3, 10**5
 
 
 @dataclass(frozen=True)
@@ -67,6 +90,9 @@ class NumericRequest:
     paper_fit: PaperFit | None = None
     cause: str | None = None
     impulses: tuple[float, ...] = ()  # an impulse-regime request: the v_i to scan
+    # an asymptotic-exponent request: what the claim asserts of the paper's law, that it
+    # holds ("law") or that the grain velocity deviates from it at large p ("deviation")
+    asserts: str = "law"
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -78,6 +104,8 @@ class NumericRequest:
             raise ValueError("a fit request is one observable at one p with the paper's fit")
         if self.kind == "cause-is-nonlinearity" and not self.cause:
             raise ValueError("a cause request names the cause")
+        if self.asserts not in ASSERTS:
+            raise ValueError(f"a request asserts one of {ASSERTS}, got {self.asserts!r}")
         if self.kind == "impulse-regime" and (len(self.impulses) < 2
                                               or min(self.impulses) <= 0):
             raise ValueError("an impulse-regime request scans at least two impulses v_i > 0")
@@ -93,4 +121,30 @@ class NumericRequest:
                    Scenes(tuple(scenes["p_values"]), scenes["v_i"], scenes["N"]),
                    doc.get("theory", "paper"), doc.get("alternative"),
                    PaperFit(**fit) if fit else None, doc.get("cause"),
-                   tuple(doc.get("impulses", ())))
+                   tuple(doc.get("impulses", ())), doc.get("asserts", "law"))
+
+
+def asymptotic_request(claim_id: str, request: NumericRequest | None) -> NumericRequest | None:
+    """The asymptotic-exponent request of one exponent claim (None: not an exponent claim):
+    the observables and p values of its request at the paper's depth, or of EXPONENT_CLAIMS."""
+    if request is not None and request.kind in EXPONENT_KINDS:
+        observables, ps = request.observables, request.scenes.p_values
+    elif claim_id in EXPONENT_CLAIMS:
+        observables, ps = EXPONENT_CLAIMS[claim_id], FIT_AGREEMENT_P.get(claim_id, DEPTH_P)
+    else:
+        return None
+    asserts = "deviation" if request is not None and request.kind == "deviation-at-large-p" \
+        else "law"
+    return NumericRequest("asymptotic-exponent", tuple(observables),
+                          Scenes(tuple(float(q) for q in ps), DEPTH_VI, DEPTH_N),
+                          asserts=asserts)
+
+
+def asymptotic_requests(verdicts) -> dict[str, NumericRequest]:
+    """{claim id: asymptotic-exponent request} for every exponent claim of ``verdicts``."""
+    out = {}
+    for v in verdicts:
+        req = asymptotic_request(v.claim_id, v.request)
+        if req is not None:
+            out[v.claim_id] = req
+    return out

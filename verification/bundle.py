@@ -19,6 +19,7 @@ from collections.abc import Callable
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 
+from theory.request import NumericRequest, asymptotic_request
 from theory.simulation import IMPULSE_SCAN
 from verification.cache import Cache, json_safe
 from verification.provenance import provenance
@@ -34,6 +35,7 @@ from verification.report_jobs import (
 )
 from verification.stages import Progress, Stages, background
 from verification.sweep import DEFAULT_P, DEFAULT_VI, sweep
+from verification.verdicts import asymptotic_results, with_asymptotic
 
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 # The sweep: {v_i: p values}.  v_i = 0.1 is the paper's impulse, on sweep's full p grid;
@@ -47,6 +49,11 @@ FULL = dict(grid=_SCAN | {v: DEFAULT_P[::2] for v in DEFAULT_VI} | {0.1: DEFAULT
             | {1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))}, N=2000)
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
+# the depth study's chain length: the full report affords the requests' depth (theory/request.py
+# DEPTH_N; ~15 s a run at 1e5 grains); a quick report 8000 grains (under a second a run)
+QUICK_DEPTH_N = 8000
+DEPTH_KEEP = ("scene", "correction_exponent", "local", "asymptotic", "theory", "verdicts",
+              "energy_drift_rel", "wall_s", "cached", "failed")  # of each study, for the report
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
 HANKEL_X = tuple(10.0**k for k in range(-10, 17)) + (2.5e15,)
 
@@ -99,6 +106,38 @@ def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lamb
         wait()
         results = numeric_results(audit.requests(), cache=cache, precision=precision())
     return {"audit": audit.with_numerics(results).to_dict(), "numeric_results": results}
+
+
+def asymptotic_requests_of(audit: dict) -> dict[str, NumericRequest]:
+    """The asymptotic-exponent requests of the audit JSON's exponent claims."""
+    out = {}
+    for row in audit["claims"]:
+        req = NumericRequest.from_json(row["request"]) if row.get("request") else None
+        asym = asymptotic_request(row["id"], req)
+        if asym is not None:
+            out[row["id"]] = asym
+    return out
+
+
+def depth_document(audit: dict, quick: bool, executor: Executor, cache: Cache,
+                   progress=None) -> dict:
+    """The depth study behind the asymptotic verdicts: one study per p of the requests, at
+    the requests' depth (QUICK_DEPTH_N when ``quick``), in parallel, cached per study."""
+    requests = asymptotic_requests_of(audit)
+    start = time.perf_counter()
+    answers, docs = asymptotic_results(requests, QUICK_DEPTH_N if quick else None, executor,
+                                       cache, progress)
+    first = next(iter(requests.values())).scenes
+    by_id = {r["id"]: r for r in audit["claims"]}
+    return json_safe({
+        "N": QUICK_DEPTH_N if quick else first.N, "requested_N": first.N, "v_i": first.v_i,
+        "p": sorted(docs), "claims": answers,
+        "studies": {f"{p:g}": {k: d[k] for k in DEPTH_KEEP if k in d} for p, d in docs.items()},
+        "changes": [{"id": cid, "at_depth": by_id[cid]["verdict"], "asymptotic": a["verdict"]}
+                    for cid, a in answers.items()],
+        "reused": sum(bool(d.get("cached")) for d in docs.values()), "total": len(docs),
+        "run_s": sum(d.get("wall_s", 0.0) for d in docs.values() if not d.get("cached")),
+        "wall_s": time.perf_counter() - start})
 
 
 def _sweep_all(plan: dict, executor: Executor, cache: Cache, progress=None) -> list:
@@ -177,6 +216,11 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         results = swept()
         done = {name: join() for name, join in later.items()}
         precision = precision()
+        # after the precision study (its wall times need a quiet machine): the depth study
+        tick = lambda d, t: stages.tick("depth", d, t)  # noqa: E731
+        depth = depth_document(doc["audit"], quick, pool, scratch, tick)
+        stages.timings["depth"] = [depth["wall_s"], depth["reused"] == depth["total"]]
+        doc = doc | {"audit": with_asymptotic(doc["audit"], depth["claims"])}
     finally:
         if executor is None:  # a caller's executor is the caller's to close
             pool.shutdown(wait=False, cancel_futures=True)
@@ -187,4 +231,4 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                   regime_beyond=json_safe(beyond(results, doc["audit"])),
                   definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
-                  provenance=provenance(settings), timings=stages.timings)
+                  provenance=provenance(settings), timings=stages.timings, depth=depth)

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 from dataclasses import dataclass
 
@@ -31,7 +32,7 @@ import numpy as np
 from numerics.plan import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
-from numerics.trajectory import simulate
+from numerics.trajectory import NumericalFailure, simulate
 from theory.leading_pulse import correction_exponent
 from verification.cache import json_safe
 from verification.exponents import (
@@ -292,3 +293,42 @@ def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dic
     if cache is not None:
         cache.put(JOB, doc, p=float(p), v_i=float(v_i), N=int(N))
     return doc | {"cached": False}
+
+
+def studies(ps, v_i: float, N: int, executor=None, cache=None, progress=None) -> dict:
+    """{p: cached_study document} for every p, the missing ones run through ``executor`` in
+    parallel (as verification/sweep.py: the cache is read and written here, the workers
+    study); a p whose run fails gives {"failed": reason, "scene"}; ``progress(done, total)``
+    per finished p."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    ps = sorted({float(p) for p in ps})
+    out: dict = {}
+    for p in ps:
+        hit = cache.get(JOB, p=p, v_i=float(v_i), N=int(N)) if cache is not None else None
+        if hit is not None:
+            out[p] = hit | {"cached": True}
+    pending = [p for p in ps if p not in out]
+    own = executor is None and pending
+    pool = (ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1)) if own
+            else executor)
+    try:
+        futures = {p: pool.submit(study, p, float(v_i), int(N)) for p in pending}
+        if progress:
+            progress(len(out), len(ps))
+        for p, future in futures.items():
+            try:
+                doc = json_safe(future.result())
+            except NumericalFailure as exc:  # this p failed (not cached); the others count
+                out[p] = {"failed": str(exc), "scene": dict(p=p, v_i=float(v_i), N=int(N)),
+                          "cached": False}
+            else:
+                if cache is not None:
+                    cache.put(JOB, doc, p=p, v_i=float(v_i), N=int(N))
+                out[p] = doc | {"cached": False}
+            if progress:
+                progress(len(out), len(ps))
+    finally:
+        if own:
+            pool.shutdown(wait=True, cancel_futures=True)
+    return {p: out[p] for p in ps}

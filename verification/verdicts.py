@@ -31,7 +31,13 @@ request is answered by its kind, in the form ``theory.audit.Audit.with_numerics`
 * ``dispersive-conserving`` and ``horizontal-soliton`` (the conclusion): one study of the
   chain without gravity (g = 0) beside the vertical one (verification/solitary_wave.py) ->
   the vertical pulse disperses while the horizontal one keeps speed and shape, energy is
-  conserved, momentum only until the wall; V ~ v_m^q with Nesterenko's q.
+  conserved, momentum only until the wall; V ~ v_m^q with Nesterenko's q;
+* ``asymptotic-exponent`` (every exponent claim, beside its verdict at the paper's depth):
+  from depth studies (verification/depth.py), the exponents X_inf of the claim's observables
+  at its p values, with z = (X_inf - law)/err per theory -> ``holds`` when the paper's law
+  agrees, |z| < Z_BUDGET, at every point, ``regime-limited`` when at some, ``fails`` when at
+  none; the evidence names the law each point follows (smallest |z|).  ``with_asymptotic``
+  puts each answer on its claim's row (``asymptotic``) and adds the depth-coincidence finding.
 """
 
 from __future__ import annotations
@@ -39,6 +45,7 @@ from __future__ import annotations
 import functools
 import math
 
+from theory.findings import depth_coincidence
 from theory.request import NumericRequest
 from theory.verdict import Z_BUDGET
 from verification.sweep import sweep
@@ -244,3 +251,95 @@ def numeric_results(requests: dict[str, NumericRequest], executor=None, cache=No
                 results[(r["scene"]["p"], v_i)] = r
     return {cid: ANSWERS[req.kind](req, results) if req.kind in ANSWERS
             else NEEDS_PRECISION[req.kind](req, precision) for cid, req in requests.items()}
+
+
+def _asymptotic_point(doc: dict, p: float, name: str) -> dict:
+    fit = doc["asymptotic"][name]
+    return {"p": p, "observable": name, "exponent": fit["exponent"], "err": fit["err"],
+            "theory": {w: t[name] for w, t in doc["theory"].items()},
+            "z": {w: v["z"] for w, v in doc["verdicts"][name].items()}}
+
+
+def _depth_N(studies: dict) -> int:
+    return next(iter(studies.values()))["scene"]["N"]
+
+
+def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) -> dict:
+    """"At large p the grain velocity deviates": as _fig3_deviation, on the z of X_inf."""
+    z = {(pt["p"], pt["observable"]): abs(pt["z"]["paper"]) for pt in points}
+    ps = sorted({pt["p"] for pt in points})
+    zv = {p: z.get((p, "v_max"), math.nan) for p in ps}
+    za = {p: z.get((p, "A_max"), math.nan) for p in ps}
+    holds = bool(ps) and all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= Z_BUDGET
+    return {"verdict": "holds" if holds else "fails", "points": points, "evidence": (
+        f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): |z_v| vs |z_A| of "
+        f"X_inf against the paper's law at p = {', '.join(f'{p:g}' for p in ps)}: "
+        + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps) + lost)}
+
+
+def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
+    """The law of an exponent claim as h -> oo, from ``studies`` = {p: depth document}:
+    {verdict, evidence, points: [{p, observable, exponent, err, theory, z per theory}]}."""
+    failed = {float(p): studies[float(p)]["failed"] for p in req.scenes.p_values
+              if "failed" in studies[float(p)]}
+    points = [_asymptotic_point(studies[float(p)], float(p), name)
+              for p in req.scenes.p_values if float(p) not in failed for name in req.observables]
+    lost = "".join(f"; the study at p = {p:g} failed: {why}" for p, why in failed.items())
+    total = len(points) + len(failed) * len(req.observables)
+    finite = [pt for pt in points if math.isfinite(pt["z"]["paper"])]
+    if not finite:
+        return {"verdict": "needs-numerics", "points": points,
+                "evidence": f"undecided: no asymptotic exponent with an error at these p{lost}"}
+    if req.asserts == "deviation":
+        return _asymptotic_deviation(req, points, lost, _depth_N(studies))
+    agree = [pt for pt in finite if abs(pt["z"]["paper"]) < Z_BUDGET]
+    # a failed study leaves its points undecided (named in the evidence), not disagreeing
+    verdict = ("holds" if len(agree) == len(points) else "regime-limited" if agree
+               else "fails")
+    N = _depth_N(studies)
+
+    def best(pt):
+        zs = {w: z for w, z in pt["z"].items() if math.isfinite(z)}
+        return min(zs, key=lambda w: abs(zs[w])) if zs else "none"
+
+    where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: {pt['exponent']:+.4f} +- "
+                      f"{pt['err']:.4f} (" + ", ".join(f"{w.replace('_', '-')} z = {z:+.1f}"
+                                                       for w, z in pt["z"].items())
+                      + f"; nearest {best(pt).replace('_', '-')})" for pt in points)
+    ev = (f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): the paper's law "
+          f"agrees (|z| < {Z_BUDGET:g}) at {len(agree)}/{total} (p, observable) points; "
+          f"X_inf +- err: {where}{lost}")
+    return {"verdict": verdict, "evidence": ev, "points": points}
+
+
+def depth_grid(requests: dict[str, NumericRequest]) -> list[float]:
+    """The p values the asymptotic-exponent requests need, one depth study each."""
+    return sorted({float(p) for r in requests.values() for p in r.scenes.p_values})
+
+
+def asymptotic_results(requests: dict[str, NumericRequest], N: int | None = None,
+                       executor=None, cache=None, progress=None) -> tuple[dict, dict]:
+    """({claim id: asymptotic answer}, {p: depth document}) for the asymptotic-exponent
+    requests (theory/request.asymptotic_requests); the studies run once per p, in parallel
+    through ``executor``, cached; ``N``: the depth to afford (default: the requests')."""
+    from verification.depth import studies as depth_studies
+
+    if not requests:
+        return {}, {}
+    bad = {cid: r.kind for cid, r in requests.items() if r.kind != "asymptotic-exponent"}
+    if bad or len({(r.scenes.v_i, r.scenes.N) for r in requests.values()}) != 1:
+        raise ValueError(f"asymptotic requests of one v_i and N only, got {bad or requests}")
+    first = next(iter(requests.values())).scenes
+    docs = depth_studies(depth_grid(requests), first.v_i, int(N or first.N), executor, cache,
+                         progress)
+    return {cid: asymptotic_answer(r, docs) for cid, r in requests.items()}, docs
+
+
+def with_asymptotic(audit_doc: dict, answers: dict) -> dict:
+    """The audit JSON with each exponent claim's ``asymptotic`` answer beside its verdict, and
+    the depth-coincidence finding (theory/findings.py) computed from both verdicts."""
+    rows = [r | {"asymptotic": answers[r["id"]]} if r["id"] in answers else r
+            for r in audit_doc["claims"]]
+    findings = [f for f in audit_doc.get("findings", []) if f["name"] != "depth-coincidence"]
+    found = depth_coincidence(rows)
+    return audit_doc | {"claims": rows, "findings": findings + ([found] if found else [])}

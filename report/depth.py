@@ -1,0 +1,145 @@
+"""The depth study in the report: the running exponents against h (figure and CSV), the
+asymptotic exponents against each theory, how the verdicts changed from the paper's depth to
+h -> infinity, and the numbers the synthesis states.
+
+Arrangement only: every number comes from ``Bundle.depth`` (verification/bundle.py
+``depth_document``) and the audit rows' ``asymptotic`` answers.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+
+import numpy as np
+
+from report import figures as F
+
+FIGURE_P = (1.0, 1.5, 2.0, 3.0, 6.0)  # the p drawn (of those studied); the CSV has every p
+THEORIES = ("paper", "lattice_dispersion", "leading_pulse")
+THEORY_STYLE = {"paper": ("k", "-"), "lattice_dispersion": ("#d62728", (0, (2, 2))),
+                "leading_pulse": ("#2ca02c", (0, (5, 1, 1, 1)))}
+THEORY_LABEL = {"paper": "paper", "lattice_dispersion": "lattice dispersion",
+                "leading_pulse": "leading pulse"}
+
+
+def _num(x) -> float:
+    return math.nan if x is None else float(x)
+
+
+def _done(depth: dict) -> dict:
+    """The studies that ran (a failed one is named in the text, not drawn)."""
+    return {k: d for k, d in depth["studies"].items() if "failed" not in d}
+
+
+def _shown(depth: dict) -> list[str]:
+    have = _done(depth)
+    shown = [f"{p:g}" for p in FIGURE_P if f"{p:g}" in have]
+    return shown or list(have)[:5]
+
+
+def running_exponents(depth: dict, folder: pathlib.Path) -> F.Figure:
+    """Four panels: local exponents d ln X / d ln h against h with their errors, at several
+    p, and each theory's law at that p as a horizontal line in the same colour family."""
+    plt = F.plt
+    fig, axes = plt.subplots(2, 2, figsize=(6.8, 5.8), sharex=True, layout="constrained")
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    rows = []
+    for doc in _done(depth).values():
+        for name in F.OBSERVABLES:
+            rows += [[doc["scene"]["p"], name, r["h"], r["h_lo"], r["h_hi"], r["exponent"],
+                      r["err"]] + [doc["theory"][w][name] for w in THEORIES]
+                     for r in doc["local"][name]]
+    for ax, name in zip(axes.flat, F.OBSERVABLES, strict=True):
+        for k, key in enumerate(_shown(depth)):
+            doc, c = _done(depth)[key], colours[k % len(colours)]
+            loc = doc["local"][name]
+            h = np.array([_num(r["h"]) for r in loc])
+            y = np.array([_num(r["exponent"]) for r in loc])
+            e = np.array([_num(r["err"]) for r in loc])
+            ax.errorbar(h, y, yerr=e, fmt="o-", ms=2.5, lw=0.8, capsize=1.5, color=c,
+                        label=f"p = {key}")
+            for w in THEORIES:
+                ax.axhline(doc["theory"][w][name], color=c, ls=THEORY_STYLE[w][1], lw=0.8,
+                           alpha=0.8)
+        ax.set_xscale("log")
+        F._plain_log(ax, "x")
+        ax.set_title(F.LABELS[name])
+    for ax in axes[:, 0]:
+        ax.set_ylabel("local exponent d ln X / d ln h")
+    for ax in axes[1]:
+        ax.set_xlabel("depth h (grains)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    for w in THEORIES:
+        handles.append(plt.Line2D([], [], color="0.3", ls=THEORY_STYLE[w][1], lw=0.8))
+        labels.append(f"{THEORY_LABEL[w]} law")
+    fig.legend(handles, labels, loc="outside lower center", ncol=4)
+    header = ["p", "observable", "h", "h_lo", "h_hi", "exponent", "err",
+              *(f"theory_{w}" for w in THEORIES)]
+    return F._finish(fig, folder, F.STEMS["running_exponents"], header, rows)
+
+
+def asymptotic_rows(depth: dict) -> list[dict]:
+    """One row per (p, observable): X_inf with its error and method, each law, z per law."""
+    rows = []
+    for doc in _done(depth).values():
+        for name in F.OBSERVABLES:
+            fit = doc["asymptotic"][name]
+            rows.append({"p": doc["scene"]["p"], "observable": name,
+                         "exponent": _num(fit["exponent"]), "err": _num(fit["err"]),
+                         "method": fit.get("method", ""),
+                         "theory": {w: doc["theory"][w][name] for w in THEORIES},
+                         "z": {w: _num(doc["verdicts"][name][w]["z"]) for w in THEORIES},
+                         "verdict": {w: doc["verdicts"][name][w]["verdict"]
+                                     for w in THEORIES}})
+    return rows
+
+
+def change_rows(bundle) -> list[dict]:
+    """Each exponent claim: its verdict at the paper's depth and as h -> infinity."""
+    return [{"id": c["id"], "at_depth": c["verdict"], "asymptotic": c["asymptotic"]["verdict"],
+             "changed": c["verdict"] != c["asymptotic"]["verdict"],
+             "evidence": c["asymptotic"]["evidence"]}
+            for c in bundle.audit["claims"] if c.get("asymptotic")]
+
+
+def synthesis(bundle) -> dict:
+    """The numbers the synthesis states: the study's size, the verdicts that changed, the
+    claims whose agreement is a coincidence of depth, and per observable at p = 3/2 (where
+    studied) X_inf with z against each law."""
+    depth = bundle.depth
+    changes = change_rows(bundle)
+    coincidence = next((f["claims"] for f in bundle.audit.get("findings", [])
+                        if f["name"] == "depth-coincidence"), [])
+    hertz = [r for r in asymptotic_rows(depth) if abs(r["p"] - 1.5) < 1e-12]
+    return {"N": depth["N"], "v_i": depth["v_i"], "p": depth["p"],
+            "failed": {k: d["failed"] for k, d in depth["studies"].items() if "failed" in d},
+            "changed": [c for c in changes if c["changed"]], "claims": len(changes),
+            "coincidence": coincidence, "hertz": hertz,
+            "follows": _nearest_counts(asymptotic_rows(depth))}
+
+
+def _nearest_counts(rows: list[dict]) -> dict:
+    """How many (p, observable) points each law is nearest to (smallest |z|)."""
+    out = dict.fromkeys(THEORIES, 0)
+    for r in rows:
+        zs = {w: abs(z) for w, z in r["z"].items() if math.isfinite(z)}
+        if zs:
+            out[min(zs, key=zs.get)] += 1
+    return out
+
+
+def write_tables(bundle, folder: pathlib.Path) -> list[str]:
+    """data/depth_asymptotic.csv and data/depth_verdict_changes.csv."""
+    asym = F.write_csv(folder, "depth_asymptotic",
+                       ["p", "observable", "X_inf", "err", "method",
+                        *(f"theory_{w}" for w in THEORIES), *(f"z_{w}" for w in THEORIES)],
+                       [[r["p"], r["observable"], r["exponent"], r["err"], r["method"],
+                         *r["theory"].values(), *r["z"].values()]
+                        for r in asymptotic_rows(bundle.depth)])
+    changes = F.write_csv(folder, "depth_verdict_changes",
+                          ["claim", "verdict_at_paper_depth", "verdict_h_to_infinity",
+                           "evidence"],
+                          [[c["id"], c["at_depth"], c["asymptotic"], c["evidence"]]
+                           for c in change_rows(bundle)])
+    return [asym, changes]
