@@ -48,6 +48,14 @@ def _tex_or_text(c: dict, key: str) -> Tex:
     return parts_tex(parts) if parts else escape(c.get(key) or "")
 
 
+def _asymptotic(answer: dict | None) -> dict | None:
+    """The verdict as h -> infinity (verification/verdicts.py), with its colour."""
+    if not answer:
+        return None
+    return {"verdict": answer["verdict"], "color": VERDICT_COLORS[answer["verdict"]],
+            "evidence": answer["evidence"]}
+
+
 def claim_rows(bundle) -> list[dict]:
     """The claims with their quotes as LaTeX and their derivations, in the paper's order; a
     derivation several claims share is shown with the first and referenced by the others."""
@@ -78,6 +86,7 @@ def claim_rows(bundle) -> list[dict]:
                                           or [["text", _sentence(c)]], EVIDENCE_SENTENCE),
             "derivation_name": name,
             "shared_with": shared, "finding": c.get("finding"), "derivation_ref": None,
+            "asymptotic": _asymptotic(c.get("asymptotic")),
         })
     return rows
 

@@ -120,13 +120,15 @@ def synthesis(bundle) -> dict:
 
 
 def _nearest_counts(rows: list[dict]) -> dict:
-    """How many (p, observable) points each law is nearest to (smallest |z|)."""
+    """How many (p, observable) points each law is nearest to (smallest |z|); a point counts
+    for every law that coincides with the nearest one there (verification/verdicts.py)."""
+    from verification.verdicts import nearest_laws
+
     out = dict.fromkeys(THEORIES, 0)
     for r in rows:
-        zs = {w: abs(z) for w, z in r["z"].items() if math.isfinite(z)}
-        if zs:
-            out[min(zs, key=zs.get)] += 1
-    return out
+        for w in nearest_laws(r):
+            out[w.replace("-", "_")] += 1
+    return out | {"points": len(rows)}
 
 
 def write_tables(bundle, folder: pathlib.Path) -> list[str]:

@@ -105,6 +105,15 @@ def test_the_evidence_names_the_nearest_law():
     assert out["points"][0]["z"]["paper"] == pytest.approx(-16.0)  # (-0.266 + 0.25)/0.001
 
 
+def test_coinciding_laws_are_named_together_as_nearest():
+    pt = {"z": {"paper": 0.5, "lattice_dispersion": 0.5, "leading_pulse": -0.4},
+          "theory": {"paper": -0.25, "lattice_dispersion": -0.25, "leading_pulse": -0.2667}}
+    assert verdicts.nearest_laws(pt) == ["leading-pulse"]
+    pt["z"]["leading_pulse"] = 3.0
+    assert verdicts.nearest_laws(pt) == ["paper", "lattice-dispersion"]
+    assert verdicts.nearest_laws({"z": {"paper": math.nan}, "theory": {"paper": 0.0}}) == []
+
+
 def test_no_signal_and_failed_studies_are_undecided_not_disagreeing():
     nan = {1.5: depth_doc(1.5, {"A_max": 0.0}, err=math.nan)}
     assert verdicts.asymptotic_answer(asym(("A_max",), (1.5,)), nan)["verdict"] == \

@@ -56,7 +56,8 @@ def test_tables_and_synthesis_come_from_the_bundle(tmp_path, bundle):
     found = D.synthesis(bundle)
     assert found["coincidence"] == ["eq10"] and found["failed"] == {"3": "energy drift"}
     assert [r["observable"] for r in found["hertz"]] == list(OBS)
-    assert found["follows"]["paper"] == 2 * len(OBS)  # every z ties: the first law
+    # the three laws coincide in this bundle: every point counts for each
+    assert found["follows"] == {w: 2 * len(OBS) for w in THEORIES} | {"points": 2 * len(OBS)}
     written = D.write_tables(bundle, tmp_path)
     assert [w.split("/")[-1] for w in written] == ["depth_asymptotic.csv",
                                                    "depth_verdict_changes.csv"]

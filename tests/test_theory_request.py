@@ -63,7 +63,6 @@ def test_scene_numbers_come_from_the_transcription():
 
 def test_every_kind_but_the_symbolic_one_is_asked_by_some_claim():
     from theory.audit import run_audit
-
     from theory.request import asymptotic_requests
 
     audit = run_audit()

@@ -277,6 +277,19 @@ def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) 
         + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps) + lost)}
 
 
+LAW_TIE = 1e-9  # laws closer than this at one p are one law there (they coincide for p < 3)
+
+
+def nearest_laws(point: dict) -> list[str]:
+    """The law of smallest |z| at one point, with every law that coincides with it there."""
+    zs = {w: z for w, z in point["z"].items() if math.isfinite(z)}
+    if not zs:
+        return []
+    best = min(zs, key=lambda w: abs(zs[w]))
+    return [w.replace("_", "-") for w in zs
+            if abs(point["theory"][w] - point["theory"][best]) < LAW_TIE]
+
+
 def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
     """The law of an exponent claim as h -> oo, from ``studies`` = {p: depth document}:
     {verdict, evidence, points: [{p, observable, exponent, err, theory, z per theory}]}."""
@@ -298,14 +311,11 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
                else "fails")
     N = _depth_N(studies)
 
-    def best(pt):
-        zs = {w: z for w, z in pt["z"].items() if math.isfinite(z)}
-        return min(zs, key=lambda w: abs(zs[w])) if zs else "none"
-
     where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: {pt['exponent']:+.4f} +- "
                       f"{pt['err']:.4f} (" + ", ".join(f"{w.replace('_', '-')} z = {z:+.1f}"
                                                        for w, z in pt["z"].items())
-                      + f"; nearest {best(pt).replace('_', '-')})" for pt in points)
+                      + f"; nearest {' = '.join(nearest_laws(pt)) or 'none'})"
+                      for pt in points)
     ev = (f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): the paper's law "
           f"agrees (|z| < {Z_BUDGET:g}) at {len(agree)}/{total} (p, observable) points; "
           f"X_inf +- err: {where}{lost}")
