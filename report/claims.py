@@ -53,7 +53,7 @@ def _asymptotic(answer: dict | None) -> dict | None:
     if not answer:
         return None
     return {"verdict": answer["verdict"], "color": VERDICT_COLORS[answer["verdict"]],
-            "evidence": answer["evidence"]}
+            "evidence": answer["evidence"], "summary": answer.get("summary", "")}
 
 
 def claim_rows(bundle) -> list[dict]:

@@ -11,16 +11,17 @@ from theory.findings import depth_coincidence
 from theory.request import (
     DEPTH_N,
     DEPTH_P,
-    DEPTH_VI,
     EXPONENT_CLAIMS,
     NumericRequest,
     Scenes,
     asymptotic_request,
     asymptotic_requests,
+    paper_impulse,
 )
 from verification import verdicts
 
 THEORIES = ("paper", "lattice_dispersion", "leading_pulse")
+DEPTH_VI = 1e-3  # a weak impulse for the synthetic documents and the short studies
 
 
 def depth_doc(p, exponents, err=0.01, N=8000, laws=None):
@@ -46,7 +47,8 @@ def test_an_exponent_claim_asks_for_its_observables_and_p_values():
     req = asymptotic_request("text:fig3-fit", at_depth)
     assert req.kind == "asymptotic-exponent" and req.asserts == "law"
     assert req.observables == ("A_max", "v_max") and req.scenes.p_values == (1.0, 1.5, 2.0)
-    assert (req.scenes.v_i, req.scenes.N) == (DEPTH_VI, DEPTH_N)
+    assert (req.scenes.v_i, req.scenes.N) == (paper_impulse(), DEPTH_N)  # deeper, same v_i
+    assert asymptotic_request("text:fig3-fit", at_depth, v_i=1e-3).scenes.v_i == 1e-3
     assert NumericRequest.from_json(req.to_json()) == req
 
 
@@ -92,6 +94,7 @@ def test_the_law_is_regime_limited_where_some_points_disagree_and_fails_where_al
     studies = {1.5: depth_doc(1.5, {"A_max": 0.01}), 6.0: depth_doc(6.0, {"A_max": 0.2})}
     out = verdicts.asymptotic_answer(asym(("A_max",), (1.5, 6.0)), studies)
     assert out["verdict"] == "regime-limited" and "1/2" in out["evidence"]
+    assert "farthest A_max at p = 6: X_inf = +0.2000" in out["summary"]
     studies[1.5] = depth_doc(1.5, {"A_max": -0.05})
     assert verdicts.asymptotic_answer(asym(("A_max",), (1.5, 6.0)), studies)["verdict"] == "fails"
 

@@ -56,6 +56,10 @@ def test_scene_numbers_come_from_the_transcription():
     assert {r.scenes.N for r in requests.values()} == {777}
     fig3 = {r.scenes.v_i for cid, r in requests.items() if cid.startswith("text:fig3")}
     assert fig3 == {0.05}
+    from theory.request import asymptotic_requests
+
+    deeper = asymptotic_requests(run_audit(claims=claims).verdicts)  # the same impulse, deeper
+    assert {deeper[cid].scenes.v_i for cid in deeper if cid.startswith("text:fig3")} == {0.05}
     assert {r.kind for r in requests.values()} == {"fit", "agreement-up-to",
                                                    "deviation-at-large-p",
                                                    "cause-is-nonlinearity"}

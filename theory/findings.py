@@ -35,7 +35,8 @@ FINDINGS = {
         "re-derivation, not the paper's algebra, is what gives them"),
     "depth-coincidence": Finding(
         "Agreement at the paper's depth that does not survive h -> infinity",
-        "At the paper's depth (N = 2000, fits over h up to 1000) the simulations confirm these "
+        "At the paper's depth (its chain length, fits over h up to half of it) the simulations "
+        "confirm these "
         "exponent claims, but "
         "the depth study's exponents as h -> infinity (running exponents extrapolated with a "
         "correction-to-scaling fit) do not bear them out at some or all of their p: the "

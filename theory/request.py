@@ -50,9 +50,10 @@ FIT_AGREEMENT_P = {"text:fit-agreement": (1.5,), "text:fig2-caption": (1.5,)}  #
 # the depth study's p grid for claims over all p (issue 12's list: p = 1 exact, p = 3
 # logarithmic, and the large p of Fig. 3's deviation)
 DEPTH_P = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)
-# the weak impulse of the laws (text:weak-impulse; the chain linear to ~1e-5), and the depth
-# the laws ask for: as deep as a study can afford (verification may run shallower and says so)
-DEPTH_VI, DEPTH_N = 1e-3, 10**5
+# the depth the laws ask for: as deep as a study can afford (verification may run shallower and
+# says so); the impulse is the paper's (text:weak-impulse), as in the claims' requests at the
+# paper's depth, so the two verdicts differ only in depth
+DEPTH_N = 10**5
 
 
 @dataclass(frozen=True)
@@ -124,11 +125,21 @@ class NumericRequest:
                    tuple(doc.get("impulses", ())), doc.get("asserts", "law"))
 
 
-def asymptotic_request(claim_id: str, request: NumericRequest | None) -> NumericRequest | None:
+def paper_impulse() -> float:
+    """The paper's impulse v_i as transcribed (text:weak-impulse)."""
+    from theory.claims import by_id
+
+    return float(by_id()["text:weak-impulse"].asserted["v_i"])
+
+
+def asymptotic_request(claim_id: str, request: NumericRequest | None,
+                       v_i: float | None = None) -> NumericRequest | None:
     """The asymptotic-exponent request of one exponent claim (None: not an exponent claim):
-    the observables and p values of its request at the paper's depth, or of EXPONENT_CLAIMS."""
+    the observables and p values of its request at the paper's depth, or of EXPONENT_CLAIMS,
+    at the impulse ``v_i`` (default: its request's, else the paper's)."""
     if request is not None and request.kind in EXPONENT_KINDS:
         observables, ps = request.observables, request.scenes.p_values
+        v_i = request.scenes.v_i if v_i is None else v_i
     elif claim_id in EXPONENT_CLAIMS:
         observables, ps = EXPONENT_CLAIMS[claim_id], FIT_AGREEMENT_P.get(claim_id, DEPTH_P)
     else:
@@ -136,7 +147,8 @@ def asymptotic_request(claim_id: str, request: NumericRequest | None) -> Numeric
     asserts = "deviation" if request is not None and request.kind == "deviation-at-large-p" \
         else "law"
     return NumericRequest("asymptotic-exponent", tuple(observables),
-                          Scenes(tuple(float(q) for q in ps), DEPTH_VI, DEPTH_N),
+                          Scenes(tuple(float(q) for q in ps),
+                                 paper_impulse() if v_i is None else float(v_i), DEPTH_N),
                           asserts=asserts)
 
 

@@ -271,10 +271,13 @@ def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) 
     zv = {p: z.get((p, "v_max"), math.nan) for p in ps}
     za = {p: z.get((p, "A_max"), math.nan) for p in ps}
     holds = bool(ps) and all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= Z_BUDGET
-    return {"verdict": "holds" if holds else "fails", "points": points, "evidence": (
-        f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): |z_v| vs |z_A| of "
-        f"X_inf against the paper's law at p = {', '.join(f'{p:g}' for p in ps)}: "
-        + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps) + lost)}
+    pairs = (f"|z_v| vs |z_A| of X_inf against the paper's law at p = "
+             f"{', '.join(f'{p:g}' for p in ps)}: "
+             + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps))
+    return {"verdict": "holds" if holds else "fails", "points": points,
+            "summary": f"as h -> oo, {pairs}",
+            "evidence": f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): {pairs}"
+                        + lost}
 
 
 LAW_TIE = 1e-9  # laws closer than this at one p are one law there (they coincide for p < 3)
@@ -319,7 +322,12 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
     ev = (f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): the paper's law "
           f"agrees (|z| < {Z_BUDGET:g}) at {len(agree)}/{total} (p, observable) points; "
           f"X_inf +- err: {where}{lost}")
-    return {"verdict": verdict, "evidence": ev, "points": points}
+    far = max(finite, key=lambda pt: abs(pt["z"]["paper"]))
+    summary = (f"as h -> oo the paper's law agrees at {len(agree)}/{total} points; farthest "
+               f"{far['observable']} at p = {far['p']:g}: X_inf = {far['exponent']:+.4f} +- "
+               f"{far['err']:.4f} against {far['theory']['paper']:+.4f} (z = "
+               f"{far['z']['paper']:+.1f}), nearest {' = '.join(nearest_laws(far))}")
+    return {"verdict": verdict, "evidence": ev, "points": points, "summary": summary}
 
 
 def depth_grid(requests: dict[str, NumericRequest]) -> list[float]:
