@@ -133,6 +133,10 @@ def test_a_deviation_holds_when_the_velocity_deviates_more_and_at_the_largest_p(
                6.0: depth_doc(6.0, {"A_max": 0.01, "v_max": 0.09})}
     req = asym(("A_max", "v_max"), (3.0, 6.0), asserts="deviation")
     assert verdicts.asymptotic_answer(req, studies)["verdict"] == "holds"
+    studies[3.0] = depth_doc(3.0, {"A_max": 0.02, "v_max": 0.01})  # not at p = 3
+    out = verdicts.asymptotic_answer(req, studies)
+    assert out["verdict"] == "regime-limited" and "deviates" in out["summary"]
+    assert out["summary"].endswith("at p = 6")
     studies[6.0] = depth_doc(6.0, {"A_max": 0.01, "v_max": 0.02})  # |z_v| = 2 < budget
     assert verdicts.asymptotic_answer(req, studies)["verdict"] == "fails"
 

@@ -265,17 +265,23 @@ def _depth_N(studies: dict) -> int:
 
 
 def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) -> dict:
-    """"At large p the grain velocity deviates": as _fig3_deviation, on the z of X_inf."""
+    """The claim "at large p the grain velocity deviates": as _fig3_deviation, on the z of X_inf;
+    regime-limited where it deviates at the largest p but not at every listed p."""
     z = {(pt["p"], pt["observable"]): abs(pt["z"]["paper"]) for pt in points}
     ps = sorted({pt["p"] for pt in points})
     zv = {p: z.get((p, "v_max"), math.nan) for p in ps}
     za = {p: z.get((p, "A_max"), math.nan) for p in ps}
-    holds = bool(ps) and all(zv[p] > za[p] for p in ps) and zv[ps[-1]] >= Z_BUDGET
+    deviates = {p: zv[p] > za[p] and zv[p] >= Z_BUDGET for p in ps}
+    holds = bool(ps) and all(zv[p] > za[p] for p in ps) and deviates[ps[-1]]
+    # the deviation persists at the largest p but not at every listed one: limited in p
+    verdict = "holds" if holds else "regime-limited" if ps and deviates[ps[-1]] else "fails"
     pairs = (f"|z_v| vs |z_A| of X_inf against the paper's law at p = "
              f"{', '.join(f'{p:g}' for p in ps)}: "
              + ", ".join(f"{zv[p]:.1f}/{za[p]:.1f}" for p in ps))
-    return {"verdict": "holds" if holds else "fails", "points": points,
-            "summary": f"as h -> oo, {pairs}",
+    where = [f"{p:g}" for p in ps if deviates[p]]
+    pairs += f"; the velocity deviates (|z_v| >= {Z_BUDGET:g}, > |z_A|) at p = " + (
+        ", ".join(where) or "none")
+    return {"verdict": verdict, "points": points, "summary": f"as h -> oo, {pairs}",
             "evidence": f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): {pairs}"
                         + lost}
 
