@@ -56,6 +56,10 @@ def test_scene_numbers_come_from_the_transcription():
     assert {r.scenes.N for r in requests.values()} == {777}
     fig3 = {r.scenes.v_i for cid, r in requests.items() if cid.startswith("text:fig3")}
     assert fig3 == {0.05}
+    from theory.request import asymptotic_requests
+
+    deeper = asymptotic_requests(run_audit(claims=claims).verdicts)  # the same impulse, deeper
+    assert {deeper[cid].scenes.v_i for cid in deeper if cid.startswith("text:fig3")} == {0.05}
     assert {r.kind for r in requests.values()} == {"fit", "agreement-up-to",
                                                    "deviation-at-large-p",
                                                    "cause-is-nonlinearity"}
@@ -63,6 +67,10 @@ def test_scene_numbers_come_from_the_transcription():
 
 def test_every_kind_but_the_symbolic_one_is_asked_by_some_claim():
     from theory.audit import run_audit
+    from theory.request import asymptotic_requests
 
-    asked = {r.kind for r in run_audit().requests().values()}
+    audit = run_audit()
+    asked = {r.kind for r in audit.requests().values()}
+    # the asymptotic kind is asked beside the verdict at the paper's depth, of exponent claims
+    asked |= {r.kind for r in asymptotic_requests(audit.verdicts).values()}
     assert asked == set(KINDS) - {"exponent-over-p"}

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 from dataclasses import dataclass
 
@@ -31,7 +32,7 @@ import numpy as np
 from numerics.plan import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
-from numerics.trajectory import simulate
+from numerics.trajectory import NumericalFailure, simulate
 from theory.leading_pulse import correction_exponent
 from verification.cache import json_safe
 from verification.exponents import (
@@ -304,50 +305,46 @@ def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dic
     return doc | {"cached": False}
 
 
-def _study_job(p: float, v_i: float, N: int, cache) -> dict:
-    """One depth study in a worker (top level: any executor can pickle it); a run that
-    fails gives its scene and the reason instead (not cached), the others still count."""
-    from numerics.trajectory import NumericalFailure
+def studies(ps, v_i: float, N: int, executor=None, cache=None, progress=None) -> dict:
+    """{p: cached_study document} for every p, the missing ones run through ``executor`` in
+    parallel (as verification/sweep.py: the cache is read and written here, the workers
+    study); a p whose run fails gives {"failed": reason, "scene"}; ``progress(done, total)``
+    per finished p."""
+    from concurrent.futures import ProcessPoolExecutor
 
-    try:
-        return cached_study(p, v_i, N, cache)
-    except NumericalFailure as exc:
-        return {"scene": {"p": p, "v_i": v_i, "N": N}, "failed": " ".join(str(exc).split()),
-                "cached": False}
-
-
-def depth_sweep(ps, v_i: float, N: int, cache=None, executor=None, progress=None) -> list:
-    """``cached_study`` at every p, in order; the studies the cache lacks run in parallel
-    (a process pool over the local cores unless ``executor`` is given)."""
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    windows(N)
     from numerics import budget
 
+    windows(N)
+    ps = sorted({float(p) for p in ps})
     for p in ps:  # bad input and runs beyond this machine are refused before any work
-        scene = Scene(p=float(p), v_i=float(v_i), N=int(N), integrator=DEPTH_STUDY.integrator)
+        scene = Scene(p=p, v_i=float(v_i), N=int(N), integrator=DEPTH_STUDY.integrator)
         budget.check(scene, make_plan(scene, DEPTH_STUDY))
-    results = [cache.get(JOB, p=float(p), v_i=float(v_i), N=int(N)) if cache else None
-               for p in ps]
-    results = [r | {"cached": True} if r is not None else None for r in results]
-    pending = [i for i, r in enumerate(results) if r is None]
-    if progress:
-        progress(len(ps) - len(pending), len(ps))
-    if not pending:
-        return results
-    own = executor is None
-    if own:
-        import os
-
-        executor = ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1))
+    out: dict = {}
+    for p in ps:
+        hit = cache.get(JOB, p=p, v_i=float(v_i), N=int(N)) if cache is not None else None
+        if hit is not None:
+            out[p] = hit | {"cached": True}
+    pending = [p for p in ps if p not in out]
+    own = executor is None and pending
+    pool = (ProcessPoolExecutor(max_workers=min(len(pending), os.cpu_count() or 1)) if own
+            else executor)
     try:
-        futures = {executor.submit(_study_job, float(ps[i]), float(v_i), int(N), cache): i
-                   for i in pending}
-        for done, future in enumerate(as_completed(futures), len(ps) - len(pending) + 1):
-            results[futures[future]] = future.result()
+        futures = {p: pool.submit(study, p, float(v_i), int(N)) for p in pending}
+        if progress:
+            progress(len(out), len(ps))
+        for p, future in futures.items():
+            try:
+                doc = json_safe(future.result())
+            except NumericalFailure as exc:  # this p failed (not cached); the others count
+                out[p] = {"failed": str(exc), "scene": dict(p=p, v_i=float(v_i), N=int(N)),
+                          "cached": False}
+            else:
+                if cache is not None:
+                    cache.put(JOB, doc, p=p, v_i=float(v_i), N=int(N))
+                out[p] = doc | {"cached": False}
             if progress:
-                progress(done, len(ps))
+                progress(len(out), len(ps))
     finally:
         if own:
-            executor.shutdown(wait=True, cancel_futures=True)
-    return results
+            pool.shutdown(wait=True, cancel_futures=True)
+    return {p: out[p] for p in ps}

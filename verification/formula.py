@@ -149,9 +149,10 @@ def measured(ps, v_i: float, depth: Depth, cache=None, progress=None) -> dict:
     """{"rows": {observable: [{p, measured, err, deepest}]}, "failed": [{p, reason}]}:
     every observable at every p, at ``depth`` (cached like sweeps)."""
     if depth.mode == "asymptotic":
-        from verification.depth import depth_sweep
+        from verification.depth import studies
 
-        docs = depth_sweep(ps, v_i, depth.N, cache, progress=progress)
+        by_p = studies(ps, v_i, depth.N, cache=cache, progress=progress)
+        docs = [by_p[float(p)] for p in ps]
         return {"rows": _asymptotic_rows(docs), "failed": _failures(docs)}
     from verification.exponents import depth_scene
     from verification.sweep import sweep_scenes

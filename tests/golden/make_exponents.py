@@ -22,7 +22,7 @@ import time
 from theory.exponents import SETS
 from verification.atomic_file import write_text
 from verification.cache import Cache, code_version
-from verification.depth import depth_sweep
+from verification.depth import studies
 from verification.sweep import sweep
 
 GRID_P = (1.0, 1.5, 2.0, 3.0, 4.5, 6.0)
@@ -57,8 +57,8 @@ def _entry(doc: dict) -> dict:
 
 def asymptotic_part(n_deep: int, cache: Cache | None) -> dict:
     start = time.perf_counter()
-    deep = depth_sweep(ASYMPTOTIC_P, ASYMPTOTIC_VI, n_deep, cache)
-    reduced = depth_sweep((REDUCED["p"],), ASYMPTOTIC_VI, REDUCED["N"], cache)[0]
+    deep = studies(ASYMPTOTIC_P, ASYMPTOTIC_VI, n_deep, cache=cache).values()
+    reduced = studies((REDUCED["p"],), ASYMPTOTIC_VI, REDUCED["N"], cache=cache)[REDUCED["p"]]
     return {"asymptotic": {
         "made_by": f"python tests/golden/make_exponents.py --part asymptotic --N {n_deep}",
         "made_on": datetime.date.today().isoformat(), "code_version": code_version(),
