@@ -170,3 +170,17 @@ def test_provenance_reports_the_check_or_why_not(lmp):
     assert doc["available"] and doc["ok"] and "files" not in doc["deck"]
     absent = lammps_check.provenance(exe="no-such-lmp")
     assert absent == {"available": False, "reason": INSTALL_HINT}
+
+
+def test_the_reports_provenance_carries_the_cross_check():
+    """verification/report_jobs.lammps_job: the small Hertzian chain in both engines, within
+    the stated tolerances, or the reason it could not run (never silent)."""
+    from verification.lammps_check import provenance
+    from verification.report_jobs import lammps_job
+
+    doc = lammps_job()
+    assert doc["available"] and doc["ok"], doc
+    assert doc["scene"] == {"p": 1.5, "v_i": 0.1, "N": 200}
+    assert doc["max_rel_diff"] <= doc["tolerance"]["v_max_rel"]
+    missing = provenance(exe="/nonexistent/lmp")
+    assert missing["available"] is False and missing["reason"]

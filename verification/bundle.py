@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import shutil
 import tempfile
 import time
 from collections.abc import Callable
@@ -30,6 +31,7 @@ from verification.report_jobs import (
     exponent_formulas,
     figure12_job,
     hankel_job,
+    lammps_job,
     precision_studies,
     spectrum_job,
 )
@@ -194,6 +196,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                          dict(p=FIG_P, v_i=FIG_VI, N=grid["N"])),
             "spectrum": (spectrum_job, (SPECTRUM_P, ladder), dict(p=SPECTRUM_P, ladder=ladder)),
             "hankel": (hankel_job, (hp, hx), dict(p=hp, x=hx)),
+            # keyed by the lmp found: installing LAMMPS later is not hidden by the cache
+            "lammps": (lammps_job, (), dict(lmp=shutil.which("lmp") or "")),
         }
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}
@@ -231,4 +235,5 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                   regime_beyond=json_safe(beyond(results, doc["audit"])),
                   definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
-                  provenance=provenance(settings), timings=stages.timings, depth=depth)
+                  provenance=provenance(settings) | {"lammps": done["lammps"]},
+                  timings=stages.timings, depth=depth)

@@ -19,6 +19,19 @@ from verification.integrator_study import QUICK_N, integrator_studies
 from verification.linear_study import linear_study
 from verification.speedup import speedup_vs_gear
 
+JOB = "precision"  # its cache entries, keyed by (quick, repeat)
+REPEAT = 2  # granaudit precision's default number of timing repeats
+
+
+def cached_document(cache, quick_only: bool = False, repeat: int = REPEAT) -> dict | None:
+    """The document ``granaudit precision`` (or a report) cached for this code: the full
+    study first, then the quick one; None when neither is cached."""
+    for quick in (True,) if quick_only else (False, True):
+        hit = cache.get(JOB, quick=quick, repeat=repeat)
+        if hit is not None:
+            return hit
+    return None
+
 
 def precision_document(quick: bool = False, repeat: int = 2,
                        progress: Callable[[str], None] | None = None) -> dict:

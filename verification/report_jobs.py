@@ -11,7 +11,6 @@ from verification.cache import Cache, json_safe
 
 FIG1_DEPTHS = (0.1, 0.25, 0.4, 0.55, 0.7)  # of N: where the front is in each Fig. 1 snapshot
 THEORY_CURVE_POINTS = 101
-PRECISION_REPEAT = 2  # granaudit precision's default: its cached document is reused
 
 
 def definitions() -> dict:
@@ -98,12 +97,21 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
     """
     from verification import precision
 
-    for q in (True,) if quick else (False, True):
-        hit = cache.get("precision", quick=q, repeat=PRECISION_REPEAT)
-        if hit is not None:
-            return hit
+    hit = precision.cached_document(cache, quick_only=quick, repeat=precision.REPEAT)
+    if hit is not None:
+        return hit
     if quick:  # the tests' report: seconds, so only a study computed before
         return {"skipped": "quick report: the work-precision study is not run (none cached)"}
-    doc = json_safe(precision.precision_document(True, PRECISION_REPEAT))
-    cache.put("precision", doc, quick=True, repeat=PRECISION_REPEAT)
+    doc = json_safe(precision.precision_document(True, precision.REPEAT))
+    cache.put(precision.JOB, doc, quick=True, repeat=precision.REPEAT)
+    return doc
+
+
+def lammps_job() -> dict:
+    """The LAMMPS cross-check of a small Hertzian chain (verification/lammps_check.py), for
+    the provenance: its largest differences and tolerances, or why it could not run."""
+    from verification.lammps_check import PROVENANCE_SCENE, provenance
+
+    doc = provenance()
+    doc["scene"] = {"p": PROVENANCE_SCENE.p, "v_i": PROVENANCE_SCENE.v_i, "N": PROVENANCE_SCENE.N}
     return doc

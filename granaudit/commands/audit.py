@@ -14,6 +14,9 @@ from theory.verdict import STYLES
 def add_arguments(parser) -> None:
     parser.add_argument("--numerics", action="store_true",
                         help="decide the needs-numerics claims by simulation (cached)")
+    parser.add_argument("--asymptotic", action="store_true",
+                        help="with --numerics: each exponent claim's verdict as h -> infinity "
+                             "too, from depth studies (verification/depth.py, cached)")
     parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
     executor.add_arguments(parser)  # where --numerics simulates
 
@@ -24,25 +27,41 @@ def run(args) -> int:
     from theory.audit import run_audit
 
     executor.validate(args)
-    if not args.numerics and (args.workers is not None or args.scheduler is not None):
-        raise ValueError("--workers and --scheduler say where --numerics simulates: add it")
-    audit = run_audit()
+    if not args.numerics and (args.workers is not None or args.scheduler is not None
+                              or args.asymptotic):
+        raise ValueError("--workers, --scheduler and --asymptotic go with --numerics: add it")
+    audit, asymptotic = run_audit(), {}
     if args.numerics:
         from granaudit.progress import ProgressBar
+        from theory.request import asymptotic_requests
         from verification.cache import Cache
-        from verification.verdicts import numeric_results
+        from verification.precision import cached_document
+        from verification.verdicts import asymptotic_results, numeric_results
 
+        cache = Cache(args.cache_dir)
         with executor.grid_executor(args) as pool, ProgressBar() as bar:
-            results = numeric_results(audit.requests(), executor=pool,
-                                      cache=Cache(args.cache_dir),
-                                      progress=bar.stage("simulating the needs-numerics claims"))
+            results = numeric_results(audit.requests(), executor=pool, cache=cache,
+                                      progress=bar.stage("simulating the needs-numerics claims"),
+                                      precision=cached_document(cache))
+            if args.asymptotic:
+                asymptotic = asymptotic_results(asymptotic_requests(audit.verdicts),
+                                                executor=pool, cache=cache,
+                                                progress=bar.stage("depth studies"))[0]
         audit = audit.with_numerics(results)
     if args.json:
-        emit_json(audit.to_dict())
+        doc = audit.to_dict()
+        if asymptotic:
+            from verification.verdicts import with_asymptotic
+
+            doc = with_asymptotic(doc, asymptotic)
+        emit_json(doc)
         return 0
     rows = [(v.claim_id, v.verdict, v.summary_line) for v in audit.verdicts]
     emit_table("Hong, Ji & Kim, PRL 82, 3058 (1999): claims and computed verdicts",
                ("claim", "verdict", "evidence"), rows, styles=lambda row: STYLES[row[1]])
+    for cid, answer in asymptotic.items():
+        print(f"{cid}: {answer.get('verdict', 'undecided')}: "
+              f"{answer.get('summary', answer.get('evidence', ''))}")
     summary = ", ".join(f"{k}: {n}" for k, n in audit.summary.items())
     print(f"{summary}  ({audit.seconds:.1f} s)")
     return 0

@@ -30,17 +30,17 @@ def _fmt(x, spec: str = ".2e") -> str:
 def compute(args) -> dict:
     """The document, from the cache when the code and arguments are unchanged."""
     from verification.cache import Cache
-    from verification.precision import precision_document
+    from verification.precision import JOB, precision_document
 
     cache = Cache()
     key = dict(quick=bool(args.quick), repeat=int(args.repeat))
     if not args.no_cache:
-        hit = cache.get("precision", **key)
+        hit = cache.get(JOB, **key)
         if hit is not None:
             return hit
     with ProgressBar() as bar:
         doc = json_safe(precision_document(args.quick, args.repeat, bar.note))
-    cache.put("precision", doc, **key)
+    cache.put(JOB, doc, **key)
     return doc
 
 
