@@ -108,3 +108,31 @@ def test_cli_table(capsys):
 def test_closing_note_lists_every_claim_not_holding(audit):
     note = audit.closing_note().splitlines()
     assert len(note) == len(audit.not_holding()) == len(CLAIMS) - audit.summary["holds"]
+
+
+def test_audit_cli_refuses_depth_options_without_what_they_set(capsys):
+    """--asymptotic goes with --numerics, --depth-N with --asymptotic: one line, exit 2."""
+    from granaudit.cli import main
+
+    assert main(["audit", "--asymptotic"]) == 2
+    assert "--asymptotic go with --numerics" in capsys.readouterr().err
+    assert main(["audit", "--numerics", "--depth-N", "8000"]) == 2
+    assert "--depth-N sets the depth of --asymptotic" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_audit_asymptotic_puts_a_second_verdict_beside_each_exponent_claim(tmp_path, capsys):
+    """audit --numerics --asymptotic --json: every exponent claim (theory/request.py) carries
+    its verdict as h -> infinity beside the paper's-depth verdict (shallow: N = 400)."""
+    import json
+
+    from granaudit.cli import main
+    from theory.request import EXPONENT_CLAIMS
+    from theory.verdict import VERDICTS
+
+    assert main(["audit", "--numerics", "--asymptotic", "--depth-N", "400", "--json",
+                 "--cache-dir", str(tmp_path)]) == 0
+    rows = {r["id"]: r for r in json.loads(capsys.readouterr().out)["claims"]}
+    for cid in EXPONENT_CLAIMS:
+        assert rows[cid]["asymptotic"]["verdict"] in VERDICTS, cid
+        assert rows[cid]["verdict"] in VERDICTS, cid  # the paper's-depth verdict stays

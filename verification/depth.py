@@ -56,12 +56,16 @@ MIN_N = int(2 * WINDOW * H_MIN)  # one decade above H_MIN must fit below TOP N
 # (dt omega_max = 2.4) is past pefrl's stable range on the harmonic chain (p = 1: energy
 # drift 1e-2 at N = 1e6), so doubling would measure the instability, not the step's error
 DT_VARIANT = 0.5
-# A_max "largest" (the largest displacement before the wall's echo) is left out: a depth
-# study records each grain only while its pulse passes, and behind the pulse the
-# displacement keeps rising towards the plateau the impulse's momentum leaves (p -> 1), so
-# that reading measures the recording window, not the pulse (p = 1.25, N = 1e5: local
-# slope +0.26 against -0.062 for "first" in the deepest decade)
-DEPTH_READINGS = {name: tuple(r for r in readings if (name, r) != ("A_max", "largest"))
+# the "largest" readings (the largest value before the wall's echo) are left out: a depth
+# study integrates a window that follows the front, exact for the leading pulse only, and
+# records each grain while that pulse passes, so what comes after it is neither modelled
+# exactly nor recorded whole. Measured (N = 1e5, deepest decade): A_max "largest" at
+# p = 1.25 has slope +0.26 against -0.062 for "first" (the displacement behind the pulse
+# keeps rising towards the plateau the impulse's momentum leaves); v_max "largest" at p = 1
+# has -0.119 against -0.333 (c(h) is constant there, so what trails the pulse keeps pace
+# with it and stays inside its recording window; which part of that tail is physical and
+# which comes from the trailing cut was not separated)
+DEPTH_READINGS = {name: tuple(r for r in readings if r != "largest")
                   for name, readings in READINGS.items()}
 
 

@@ -17,6 +17,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--asymptotic", action="store_true",
                         help="with --numerics: each exponent claim's verdict as h -> infinity "
                              "too, from depth studies (verification/depth.py, cached)")
+    parser.add_argument("--depth-N", type=int, default=None, dest="depth_N",
+                        help="with --asymptotic: chain length of the depth studies "
+                             "(default: theory/request.py DEPTH_N)")
     parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
     executor.add_arguments(parser)  # where --numerics simulates
 
@@ -30,6 +33,8 @@ def run(args) -> int:
     if not args.numerics and (args.workers is not None or args.scheduler is not None
                               or args.asymptotic):
         raise ValueError("--workers, --scheduler and --asymptotic go with --numerics: add it")
+    if args.depth_N is not None and not args.asymptotic:
+        raise ValueError("--depth-N sets the depth of --asymptotic: add it")
     audit, asymptotic = run_audit(), {}
     if args.numerics:
         from granaudit.progress import ProgressBar
@@ -45,7 +50,7 @@ def run(args) -> int:
                                       precision=cached_document(cache))
             if args.asymptotic:
                 asymptotic = asymptotic_results(asymptotic_requests(audit.verdicts),
-                                                executor=pool, cache=cache,
+                                                N=args.depth_N, executor=pool, cache=cache,
                                                 progress=bar.stage("depth studies"))[0]
         audit = audit.with_numerics(results)
     if args.json:
