@@ -115,7 +115,7 @@ def test_audit_cli_refuses_depth_options_without_what_they_set(capsys):
     from granaudit.cli import main
 
     assert main(["audit", "--asymptotic"]) == 2
-    assert "--asymptotic go with --numerics" in capsys.readouterr().err
+    assert "--asymptotic adds to what it decides: add --numerics" in capsys.readouterr().err
     assert main(["audit", "--numerics", "--depth-N", "8000"]) == 2
     assert "--depth-N sets the depth of --asymptotic" in capsys.readouterr().err
 

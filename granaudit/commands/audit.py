@@ -32,7 +32,8 @@ def run(args) -> int:
     executor.validate(args)
     if not args.numerics and (args.workers is not None or args.scheduler is not None
                               or args.asymptotic):
-        raise ValueError("--workers, --scheduler and --asymptotic go with --numerics: add it")
+        raise ValueError("--workers and --scheduler say where --numerics simulates, and "
+                         "--asymptotic adds to what it decides: add --numerics")
     if args.depth_N is not None and not args.asymptotic:
         raise ValueError("--depth-N sets the depth of --asymptotic: add it")
     audit, asymptotic = run_audit(), {}
