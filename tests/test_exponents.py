@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from verification.exponents import compare, depth_scene, measure_exponents, verdict
+from theory.verdict import fit_verdict as verdict
+from verification.exponents import compare, depth_scene, measure_exponents
 from verification.observables import READINGS
 
 

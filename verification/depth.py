@@ -34,12 +34,12 @@ from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import NumericalFailure, simulate
 from theory.leading_pulse import correction_exponent
+from theory.verdict import fit_verdict
 from verification.cache import json_safe
 from verification.exponents import (
     reflection_times,
     subsampled,
     theory_exponents,
-    verdict,
 )
 from verification.fits import FitError, fit_power_law
 from verification.observables import READINGS, measure
@@ -239,7 +239,7 @@ def verdicts(asym: dict, theory: dict) -> dict:
         for which, values in theory.items():
             err = fit.get("err") or math.nan
             z = (fit["exponent"] - values[name]) / err if err and err > 0 else math.nan
-            out.setdefault(name, {})[which] = {"z": z, "verdict": verdict(z)}
+            out.setdefault(name, {})[which] = {"z": z, "verdict": fit_verdict(z)}
     return out
 
 

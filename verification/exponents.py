@@ -72,10 +72,6 @@ def _slope(obs, name, reading, N, frac) -> float:
         return math.nan
 
 
-def verdict(z: float) -> str:
-    return fit_verdict(z)
-
-
 def theory_exponents(p: float) -> dict[str, dict[str, float]]:
     """Theory's exponents per observable, through theory's one bridge (lambdify)."""
     from theory.exponents import OBSERVABLE_EXPONENTS, SETS, numeric
@@ -125,7 +121,7 @@ def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
         for which, value in theory[name].items():
             z = (o["exponent"] - value) / total if total > 0 else math.nan
             suffix = "" if which == "paper" else "_" + which.replace("-", "_")
-            row |= {f"theory{suffix}": value, f"z{suffix}": z, f"verdict{suffix}": verdict(z)}
+            row |= {f"theory{suffix}": value, f"z{suffix}": z, f"verdict{suffix}": fit_verdict(z)}
         out[name] = row
     return out
 
