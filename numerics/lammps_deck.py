@@ -183,22 +183,28 @@ def table_text(deck: Deck) -> str:
     return "\n".join(head + body) + "\n"
 
 
-def input_text(deck: Deck) -> str:
-    """The input script: runs unchanged under ``mpirun -np K lmp -in in.chain``."""
+def _file(folder: str, name: str) -> str:
+    """A file of the deck as a LAMMPS argument: bare in the deck itself, quoted under a
+    folder (an in-process run reads the files from there, whatever its working directory)."""
+    return name if not folder else '"' + os.path.join(os.path.abspath(folder), name) + '"'
+
+
+def setup_lines(deck: Deck, folder: str = "") -> list[str]:
+    """The commands before the sampling and the run: system, contacts, fixes, time step."""
     s, plan = deck.scene, deck.plan
     rec = " ".join(str(n) for n in plan.record)
     if deck.style == "table":
         pair = [f"pair_style table linear {deck.table.points}",
-                f"pair_coeff * * {TABLE_FILE} {TABLE_KEYWORD} {s.diameter!r}"]
+                f"pair_coeff * * {_file(folder, TABLE_FILE)} {TABLE_KEYWORD} {s.diameter!r}"]
     else:
         pair = [f"pair_style gran/hertz/history {deck.kn!r} 0.0 0.0 0.0 0.0 0",
                 "pair_coeff * *"]
-    return "\n".join([
+    return [
         f"# granaudit scene p = {s.p!r}, v_i = {s.v_i!r}, N = {s.N} [HJK eq. 1]",
         "units lj", "atom_style sphere", "dimension 3", "boundary f f f",
         "atom_modify map array  # vz[ID] references and dump sorting need the atom map",
         "processors 1 1 *", "comm_modify vel yes",
-        f"read_data {DATA_FILE}",
+        f"read_data {_file(folder, DATA_FILE)}",
         *pair,
         "neighbor 1.0 bin", "neigh_modify every 1 delay 0 check yes",
         f"group grains id 1:{s.N}", f"group support id {s.N + 1}", f"group recorded id {rec}",
@@ -207,7 +213,14 @@ def input_text(deck: Deck) -> str:
         f"timestep {plan.dt!r}",
         "thermo_style custom step ke pe etotal",
         "thermo_modify norm no  # lj units would divide ke by the atom count",
-        f"thermo {max(1, plan.steps // 10)}",
+        f"thermo {max(1, plan.steps // 10)}"]
+
+
+def input_text(deck: Deck) -> str:
+    """The input script: runs unchanged under ``mpirun -np K lmp -in in.chain``."""
+    plan = deck.plan
+    return "\n".join([
+        *setup_lines(deck),
         f"dump vel recorded custom {plan.sample_every} {DUMP_FILE} id z vz fz",
         "dump_modify vel sort id format float %.17g",
         f"run {plan.steps}", ""])

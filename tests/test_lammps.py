@@ -1,8 +1,11 @@
-"""verification/lammps_check.py and ``granaudit lammps`` against Debian's LAMMPS (lmp).
+"""verification/lammps_check.py, verification/lammps_inprocess.py and ``granaudit lammps``
+against LAMMPS: PyPI's (the test extra's lammps[mpi]: the module in this process, and the
+venv's lmp under the venv's MPICH mpirun), or an lmp on PATH (Debian's) where that is the
+one installed.
 
-CI installs the lammps package (.ci/run); without lmp these tests fail with the install
-hint rather than pass unseen.  Each of LAMMPS's known traps has a test that shows it on a
-tiny deck and shows that the generated deck avoids it.
+Without LAMMPS these tests fail with the install hint rather than pass unseen.  Each of
+LAMMPS's known traps has a test that shows it on a tiny deck and shows that the generated
+deck avoids it.
 """
 
 import json
@@ -19,18 +22,45 @@ import pytest
 import numerics.lammps_deck as lammps_deck
 from numerics.lammps_deck import INPUT_FILE, make_deck, write_deck
 from numerics.scene import Scene
-from verification import lammps_check
-from verification.lammps_check import INSTALL_HINT, cross_check, mpi_command, run_lammps
+from verification import lammps_check, lammps_inprocess
+from verification.lammps_check import (
+    INSTALL_HINT,
+    cross_check,
+    find_lmp,
+    find_mpirun,
+    lammps_info,
+    mpi_command,
+    run_lammps,
+)
 
 SMALL = Scene(p=1.5, v_i=0.1, N=200, record=(2, 10, 50, 150))
 
 
 @pytest.fixture(scope="module")
 def lmp():
-    path = shutil.which("lmp")
-    if path is None:
+    """The lmp executable cross_check runs for several ranks: the venv's (beside
+    sys.executable: ``.venv/bin/python -m pytest`` leaves .venv/bin off PATH), else PATH's."""
+    try:
+        return find_lmp()
+    except lammps_check.LammpsMissing:
         pytest.fail(INSTALL_HINT)
-    return path
+
+
+@pytest.fixture(scope="module")
+def module():
+    """PyPI's lammps module, loaded (the in-process engine)."""
+    found = lammps_inprocess.load()
+    if found is None:
+        pytest.fail(INSTALL_HINT)
+    return found
+
+
+def mpirun_of(lmp: str) -> str:
+    mpirun = find_mpirun(lmp)
+    if mpirun is None:
+        pytest.fail("mpirun not found beside lmp or on PATH: pip install mpich (PyPI's lmp), "
+                    "or openmpi-bin (Debian's)")
+    return mpirun
 
 
 def thermo_first_row(folder) -> dict:
@@ -128,16 +158,32 @@ def test_trap_mpi_as_root_needs_its_flag(monkeypatch):
     assert mpi_command(2, "lmp") == ["/usr/bin/mpirun", "-np", "2", "lmp"]  # MPICH: no flags
 
 
-def test_installed_mpirun_is_open_mpi_as_debians_lammps_links():
-    mpirun = shutil.which("mpirun")
-    if mpirun is None:
-        pytest.fail("mpirun not found: install openmpi-bin (Debian's lammps links Open MPI)")
-    assert lammps_check._open_mpi(mpirun)
+def test_the_mpirun_found_is_the_mpi_lmp_links(lmp):
+    """Debian's lmp links Open MPI (/usr/bin/mpirun), PyPI's MPICH (the venv's mpirun)."""
+    mpirun = mpirun_of(lmp)
+    built = lammps_info(lmp)["mpi"] or ""
+    assert ("Open MPI" in built) == lammps_check._open_mpi(mpirun), (built, mpirun)
+    if "MPICH" in built:
+        out = subprocess.run([mpirun, "--version"], capture_output=True, text=True, timeout=60)
+        assert "HYDRA" in out.stdout  # MPICH's process manager
+        assert mpi_command(2, lmp)[:3] == [mpirun, "-np", "2"]  # MPICH: root or not, no flag
+
+
+def test_find_lmp_prefers_the_venvs_lmp_then_path(tmp_path, monkeypatch):
+    venv_lmp = tmp_path / "bin" / "lmp"
+    venv_lmp.parent.mkdir()
+    venv_lmp.write_text("#!/bin/sh\n")
+    venv_lmp.chmod(0o755)
+    monkeypatch.setattr(sys, "executable", str(tmp_path / "bin" / "python"))
+    assert find_lmp() == str(venv_lmp)
+    assert find_lmp("sh") == shutil.which("sh")  # a named executable wins
+    venv_lmp.unlink()
+    monkeypatch.setattr(shutil, "which", lambda name: f"/usr/bin/{name}")
+    assert find_lmp() == "/usr/bin/lmp"  # Debian's, where it is the one installed
 
 
 def test_two_mpi_ranks_give_the_serial_peaks(lmp, tmp_path):
-    if shutil.which("mpirun") is None:
-        pytest.fail("mpirun not found: install openmpi-bin (Debian's lammps links Open MPI)")
+    mpirun_of(lmp)
     one = cross_check(SMALL, str(tmp_path / "one"), exe=lmp, ranks=1)
     two = cross_check(SMALL, str(tmp_path / "two"), exe=lmp, ranks=2)
     v1 = np.array([r["v_max_lammps"] for r in one["rows"]])
@@ -152,7 +198,7 @@ def test_cli_json_contract_and_bad_out(lmp, tmp_path):
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     doc = json.loads(proc.stdout)
-    for key in ("lammps_version", "deck", "rows", "tolerance", "wall_s"):
+    for key in ("lammps_version", "deck", "rows", "tolerance", "wall_s", "engine", "build"):
         assert key in doc
     assert set(doc["rows"][0]) >= {"grain", "v_max_granaudit", "v_max_lammps",
                                    "t_v_max_granaudit", "t_v_max_lammps", "rel_diff"}
@@ -168,6 +214,7 @@ def test_cli_json_contract_and_bad_out(lmp, tmp_path):
 def test_provenance_reports_the_check_or_why_not(lmp):
     doc = lammps_check.provenance(exe=lmp)
     assert doc["available"] and doc["ok"] and "files" not in doc["deck"]
+    assert doc["engine"] == "executable" and doc["path"] == lmp
     absent = lammps_check.provenance(exe="no-such-lmp")
     assert absent == {"available": False, "reason": INSTALL_HINT}
 
@@ -180,7 +227,57 @@ def test_the_reports_provenance_carries_the_cross_check():
 
     doc = lammps_job()
     assert doc["available"] and doc["ok"], doc
+    assert doc["engine"] in ("python-module", "executable") and doc["lammps_version"]
     assert doc["scene"] == {"p": 1.5, "v_i": 0.1, "N": 200}
     assert doc["max_rel_diff"] <= doc["tolerance"]["v_max_rel"]
     missing = provenance(exe="/nonexistent/lmp")
     assert missing["available"] is False and missing["reason"]
+
+
+def test_in_process_frames_are_the_dumps_to_the_last_bit(module, lmp, tmp_path):
+    """The module run in chunks of the sampling interval reads what the dump writes."""
+    deck = make_deck(SMALL)
+    folder = str(tmp_path)
+    write_deck(deck, folder)
+    run_lammps(folder, lmp)
+    dumped = lammps_check.read_dump(os.path.join(folder, lammps_deck.DUMP_FILE), deck)
+    frames = lammps_inprocess.run(deck, folder)
+    inproc = lammps_check.series(deck, frames.steps, frames.zvf)
+    if frames.info["lammps_version"] != lammps_info(lmp)["lammps_version"]:
+        pytest.fail(f"{lmp} is not the module's LAMMPS: compare like with like")
+    assert np.array_equal(inproc.t, dumped.t)
+    for name in ("u", "v", "a"):  # the same binary, the same operations: bit for bit
+        assert np.array_equal(getattr(inproc, name), getattr(dumped, name)), name
+    assert 0 < frames.loop_s < frames.wall_s
+
+
+def test_the_default_engine_is_pypis_lammps_in_this_process(module, tmp_path):
+    doc = cross_check(SMALL, str(tmp_path))
+    assert doc["ok"], doc["rows"]
+    assert doc["engine"] == "python-module" and doc["path"] == os.path.dirname(module.__file__)
+    assert re.match(r"\d+ \w+ \d{4}", doc["lammps_version"])
+    assert doc["build"].startswith("PyPI lammps ") and "GRANULAR" in doc["packages"]
+    assert doc["has_mpi"] and doc["mpi"].startswith("MPICH")
+    assert not (tmp_path / lammps_deck.DUMP_FILE).exists()  # arrays, no dump to parse
+    assert 0 < doc["wall_s"]["lammps_loop"] < doc["wall_s"]["lammps"]
+
+
+def test_in_process_errors_carry_lammps_error_line(module, tmp_path):
+    scene = Scene(p=2.0, v_i=0.1, N=10)
+    deck = make_deck(scene)
+    write_deck(deck, str(tmp_path))
+    (tmp_path / lammps_deck.TABLE_FILE).unlink()
+    with pytest.raises(lammps_check.LammpsFailed, match=r"ERROR.*(open|file)"):
+        lammps_inprocess.run(deck, str(tmp_path))
+
+
+def test_two_ranks_of_the_venvs_mpich_give_the_in_process_peaks(module, lmp, tmp_path):
+    mpirun_of(lmp)
+    one = cross_check(SMALL, str(tmp_path / "one"))
+    two = cross_check(SMALL, str(tmp_path / "two"), ranks=2)
+    assert one["engine"] == "python-module" and two["engine"] == "executable"
+    assert two["mpirun"] == find_mpirun(two["path"]) and two["ok"]
+    v1 = np.array([r["v_max_lammps"] for r in one["rows"]])
+    v2 = np.array([r["v_max_lammps"] for r in two["rows"]])
+    # a domain split reorders the force sums of two grains only: roundoff, far below 1e-9
+    assert np.allclose(v2, v1, rtol=1e-9, atol=0)

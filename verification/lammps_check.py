@@ -4,6 +4,12 @@ The deck (numerics/lammps_deck.py) uses granaudit's own plan: the same dt, steps
 sampling, and velocity Verlet (LAMMPS fix nve) against granaudit's Stormer-Verlet
 (drift-kick-drift); both are the second-order Stormer-Verlet family.  Peaks are read from
 both series by verification/observables.py's leading_peaks.
+
+Which LAMMPS runs (``engine``): one rank with no executable named runs PyPI's LAMMPS in
+this process (verification/lammps_inprocess.py); several ranks, or ``exe``, run an lmp
+executable under mpirun: the virtual environment's (beside sys.executable, where
+``pip install lammps[mpi]`` puts lmp and MPICH's mpirun) or else the one on PATH
+(Debian's lammps, Open MPI).  The result says which it ran: version, build, MPI.
 """
 
 from __future__ import annotations
@@ -13,6 +19,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import time
 from dataclasses import dataclass
 
@@ -21,19 +28,14 @@ import numpy as np
 from numerics.lammps_deck import DUMP_FILE, INPUT_FILE, Deck, make_deck, write_deck
 from numerics.scene import Scene
 from numerics.trajectory import simulate
+from verification import lammps_inprocess
+from verification.lammps_inprocess import LammpsFailed, LammpsMissing
 from verification.observables import leading_peaks
 
 LMP = "lmp"
-INSTALL_HINT = ("LAMMPS not found: install Debian's lammps package (apt-get install lammps) "
-                "or put an lmp executable on PATH")
-
-
-class LammpsMissing(RuntimeError):
-    """No usable lmp executable."""
-
-
-class LammpsFailed(RuntimeError):
-    """lmp ran and failed; the message carries its last error line."""
+INSTALL_HINT = ("LAMMPS not found: pip install -e \".[lammps]\" (PyPI's lammps[mpi]: LAMMPS "
+                "and MPICH in this environment), or put an lmp executable on PATH "
+                "(Debian: apt-get install lammps)")
 
 
 @dataclass
@@ -48,22 +50,35 @@ class LammpsSeries:
     a: np.ndarray
 
 
+def beside_python(name: str) -> str | None:
+    """``name`` in the directory of sys.executable (a venv's bin/), if it is there: a
+    ``.venv/bin/python -m pytest`` run does not put that directory on PATH."""
+    path = os.path.join(os.path.dirname(sys.executable), name)
+    return path if os.access(path, os.X_OK) else None
+
+
 def find_lmp(exe: str | None = None) -> str:
-    """Path of lmp (or ``exe``); LammpsMissing with how to get it otherwise."""
-    path = shutil.which(exe or LMP)
+    """Path of ``exe``, else of the venv's lmp, else of lmp on PATH; LammpsMissing with how
+    to get one otherwise."""
+    path = shutil.which(exe) if exe else beside_python(LMP) or shutil.which(LMP)
     if path is None:
         raise LammpsMissing(INSTALL_HINT)
     return path
 
 
 def lammps_info(exe: str) -> dict:
-    """Version line and MPI build of ``exe`` (from ``lmp -h``)."""
+    """Version line, build and MPI of ``exe`` (from ``lmp -h``)."""
     out = subprocess.run([exe, "-h"], capture_output=True, text=True, timeout=60).stdout
     version = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", out)
     mpi = re.search(r"^MPI v.*$", out, re.MULTILINE)
-    return {"lammps_version": version.group(1).strip() if version else "unknown",
-            "mpi": mpi.group(0).strip() if mpi else None,
-            "has_mpi": bool(mpi) and "STUBS" not in mpi.group(0)}
+    build = (re.findall(r"^Git info .+$", out, re.MULTILINE)
+             + re.findall(r"^Compiler: (.+)$", out, re.MULTILINE))
+    return {"engine": "executable", "path": exe,
+            "lammps_version": version.group(1).strip() if version else "unknown",
+            "build": "; ".join(b.strip() for b in build) or None,
+            "mpi": " ".join(mpi.group(0).split()) if mpi else None,
+            "has_mpi": bool(mpi) and "STUBS" not in mpi.group(0),
+            "packages": [p for p in ("GRANULAR", "OPENMP") if re.search(rf"\b{p}\b", out)]}
 
 
 def _open_mpi(mpirun: str) -> bool:
@@ -74,14 +89,23 @@ def _open_mpi(mpirun: str) -> bool:
     return "Open MPI" in out.stdout + out.stderr
 
 
+def find_mpirun(exe: str) -> str | None:
+    """The mpirun of ``exe``'s MPI: the one beside it (the venv's MPICH with PyPI's lmp,
+    /usr/bin's Open MPI with Debian's), else the one on PATH."""
+    beside = os.path.join(os.path.dirname(exe), "mpirun")
+    return beside if os.path.dirname(exe) and os.access(beside, os.X_OK) else shutil.which(
+        "mpirun")
+
+
 def mpi_command(ranks: int, exe: str) -> list[str]:
     """The command line for ``ranks`` MPI ranks; Open MPI refuses root without its flag,
-    and more ranks than cores without --oversubscribe."""
+    and more ranks than cores without --oversubscribe (MPICH needs neither)."""
     if ranks == 1:
         return [exe]
-    mpirun = shutil.which("mpirun")
+    mpirun = find_mpirun(exe)
     if mpirun is None:
-        raise LammpsMissing(f"{ranks} ranks need mpirun: install openmpi-bin")
+        raise LammpsMissing(f"{ranks} ranks need mpirun: pip install mpich (PyPI's lmp), "
+                            "or openmpi-bin (Debian's)")
     flags = []
     if _open_mpi(mpirun):
         flags += ["--allow-run-as-root"] if os.geteuid() == 0 else []
@@ -118,6 +142,16 @@ def loop_time(folder: str) -> float:
     return float(found[-1])
 
 
+def series(deck: Deck, steps: np.ndarray, zvf: np.ndarray) -> LammpsSeries:
+    """LAMMPS's z, vz, fz of the recorded grains (frames, grains, 3) as granaudit's u, v, a:
+    displacement from the equilibrium along +depth."""
+    grains = np.asarray(deck.plan.record)
+    z_eq = deck.z[grains - 1]
+    return LammpsSeries(scene=deck.scene, grains=grains, t=steps * deck.plan.dt,
+                        u=-(zvf[:, :, 0] - z_eq), v=-zvf[:, :, 1],
+                        a=-zvf[:, :, 2] / deck.scene.m)
+
+
 def read_dump(path: str, deck: Deck) -> LammpsSeries:
     """The dump (id z vz fz per recorded grain, sorted by id) as granaudit's u, v, a."""
     grains = np.asarray(deck.plan.record)
@@ -131,10 +165,7 @@ def read_dump(path: str, deck: Deck) -> LammpsSeries:
     data = np.array(" ".join(rows).split(), dtype=float).reshape(count, n, 4)
     if not np.array_equal(data[0, :, 0].astype(int), grains):
         raise LammpsFailed(f"dump {path} does not hold the recorded grains {list(grains)}")
-    z_eq = deck.z[grains - 1]
-    return LammpsSeries(scene=deck.scene, grains=grains, t=steps * deck.plan.dt,
-                        u=-(data[:, :, 1] - z_eq), v=-data[:, :, 2],
-                        a=-data[:, :, 3] / deck.scene.m)
+    return series(deck, steps, data[:, :, 1:])
 
 
 def tolerance(deck: Deck, v_peaks: np.ndarray) -> dict:
@@ -161,18 +192,41 @@ def tolerance(deck: Deck, v_peaks: np.ndarray) -> dict:
             "t_v_max_abs": 0.5 * deck.plan.dt, "dt_omega_max": dt_w}
 
 
+def engine(exe: str | None = None, ranks: int = 1):
+    """The lammps module for one rank with no ``exe`` named (where it loads), else the
+    path of an lmp executable (find_lmp)."""
+    module = lammps_inprocess.load() if exe is None and ranks == 1 else None
+    return module if module is not None else find_lmp(exe)
+
+
+def run_deck(deck: Deck, folder: str, exe: str | None = None, ranks: int = 1,
+             timeout: float | None = None) -> tuple[LammpsSeries, dict, dict]:
+    """Run the deck written in ``folder`` on engine(exe, ranks): the series, which LAMMPS
+    ran (lammps_info's fields) and its wall times (all of it, and its time loop)."""
+    lmp = engine(exe, ranks)
+    if not isinstance(lmp, str):
+        frames = lammps_inprocess.run(deck, folder, timeout)
+        return (series(deck, frames.steps, frames.zvf), frames.info,
+                {"lammps": frames.wall_s, "lammps_loop": frames.loop_s})
+    info = lammps_info(lmp)
+    if ranks > 1:
+        info["mpirun"] = find_mpirun(lmp)
+    wall = run_lammps(folder, lmp, ranks, timeout)
+    return (read_dump(os.path.join(folder, DUMP_FILE), deck), info,
+            {"lammps": wall, "lammps_loop": loop_time(folder)})
+
+
 def cross_check(scene: Scene, folder: str, exe: str | None = None, ranks: int = 1,
                 timeout: float | None = None) -> dict:
     """Write the deck for ``scene`` in ``folder``, run both engines, compare leading v peaks.
 
-    Returns a JSON-ready dict: lammps_version, deck, rows, tolerance, wall_s, ok.
+    Returns a JSON-ready dict: lammps_version, engine, build, deck, rows, tolerance,
+    wall_s, ok.
     """
-    lmp = find_lmp(exe)
-    info = lammps_info(lmp)
     deck = make_deck(scene)
     paths = write_deck(deck, folder)
-    wall_lammps = run_lammps(folder, lmp, ranks, timeout)
-    lam = leading_peaks(read_dump(os.path.join(folder, DUMP_FILE), deck))
+    lam_series, info, wall = run_deck(deck, folder, exe, ranks, timeout)
+    lam = leading_peaks(lam_series)
     traj = simulate(scene)
     ours = leading_peaks(traj)
     rows = []
@@ -192,8 +246,7 @@ def cross_check(scene: Scene, folder: str, exe: str | None = None, ranks: int = 
         "max_abs_t_diff": max(abs(r["t_diff"]) for r in rows),
         "ok": finite and all(r["rel_diff"] <= tol["v_max_rel"]
                              and abs(r["t_diff"]) <= tol["t_v_max_abs"] for r in rows),
-        "wall_s": {"lammps": wall_lammps, "lammps_loop": loop_time(folder),
-                    "granaudit": traj.wall_s},
+        "wall_s": {**wall, "granaudit": traj.wall_s},
     }
 
 

@@ -22,7 +22,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--run", action="store_true",
                         help="run lmp and compare its leading velocity peaks with granaudit's")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks for --run (mpirun)")
-    parser.add_argument("--lmp", default=None, help="LAMMPS executable (default: lmp on PATH)")
+    parser.add_argument("--lmp", default=None,
+                        help="an lmp executable to run (default: PyPI's lammps in this process "
+                             "for 1 rank; for more, the venv's lmp, else lmp on PATH)")
 
 
 def run(args) -> int:
@@ -59,8 +61,9 @@ def run(args) -> int:
 
 def _print(doc: dict) -> None:
     tol = doc["tolerance"]
+    where = "in this process" if doc["engine"] == "python-module" else doc["path"]
     emit_table(f"granaudit vs LAMMPS {doc['lammps_version']} ({doc['deck']['pair_style']}, "
-               f"{doc['ranks']} rank(s))",
+               f"{doc['ranks']} rank(s), {where})",
                ["grain", "v_max granaudit", "v_max LAMMPS", "t granaudit", "t LAMMPS", "rel diff"],
                [[r["grain"], f"{r['v_max_granaudit']:.10g}", f"{r['v_max_lammps']:.10g}",
                  f"{r['t_v_max_granaudit']:.8g}", f"{r['t_v_max_lammps']:.8g}",
@@ -69,6 +72,7 @@ def _print(doc: dict) -> None:
           f"{tol['scheme']:.2e} + position rounding {tol['rounding']:.2e}; on t_v_max: "
           f"dt/2 = {tol['t_v_max_abs']:.2e}; largest differences {doc['max_rel_diff']:.2e} "
           f"and {doc['max_abs_t_diff']:.2e}: {'ok' if doc['ok'] else 'FAILED'}")
+    print(f"LAMMPS build: {doc['build']}; MPI: {doc['mpi'] or 'none'}")
     wall = doc["wall_s"]
     print(f"wall s: LAMMPS {wall['lammps']:.3f} (its time loop {wall['lammps_loop']:.3f}), "
           f"granaudit {wall['granaudit']:.3f} (its integration)")
