@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from report import depth as D
 from report import figures as F
-from report.build import BuildResult, build_pdf, tex_available
+from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
 from report.latex import Tex, escape, render
 from theory.verdict import LATEX_COLOURS
@@ -41,6 +41,21 @@ class Report:
     build: BuildResult | None
     timings: dict = field(default_factory=dict)
     work_precision: list = field(default_factory=list)  # its diagrams, PDF and PNG
+
+    def to_dict(self) -> dict:
+        """What ``granaudit report --json`` prints of the written report: absolute paths,
+        the build's outcome (or how to build it by hand) and the wall times of writing."""
+        b = self.build
+        note = (b.error if b and b.error else "" if b else
+                "not built: no TeX found; build it with: " + how_to_build(self.folder))
+        return {"out": str(self.folder), "tex": str(self.folder / self.tex),
+                "pdf": str(b.pdf) if b and b.pdf else None, "pdf_note": note,
+                "pages": b.pages if b else 0, "undefined_references": b.undefined if b else [],
+                "tex_inputs": b.inputs if b else [],
+                "figures": ([f.pdf for f in self.figures] + [f.png for f in self.figures]
+                            + self.work_precision),
+                "data": [f.csv for f in self.figures] + self.tables,
+                "timings": dict(self.timings)}
 
 
 def _sweep_doc(bundle, p: float, v_i: float) -> dict | None:

@@ -119,6 +119,54 @@ def test_hostile_title_is_literal_and_reads_no_stray_file(tmp_path, cache, quick
     assert "injected.tex" not in (tmp_path / "audit.log").read_text()
 
 
+def written_report(folder, build=True):
+    """A Report as write_report returns it, without writing one."""
+    from report.build import BuildResult
+    from report.document import Report
+    from report.figures import Figure
+
+    fig = Figure("fig1_snapshots", "figures/fig1_snapshots.pdf", "figures/fig1_snapshots.png",
+                 "data/fig1_snapshots.csv")
+    result = BuildResult(folder / "audit.pdf", "latexmk", pages=9) if build else None
+    return Report(folder, "audit.tex", [fig], ["data/verdicts.csv"], result, {"pdf": 1.5},
+                  ["figures/work_precision.pdf"])
+
+
+def test_report_to_dict_says_what_was_written(tmp_path):
+    doc = json.loads(json.dumps(written_report(tmp_path).to_dict()))  # JSON-able as it is
+    assert doc["out"] == str(tmp_path) and doc["tex"] == str(tmp_path / "audit.tex")
+    assert doc["pdf"] == str(tmp_path / "audit.pdf") and doc["pages"] == 9
+    assert doc["pdf_note"] == "" and doc["undefined_references"] == []
+    assert doc["figures"] == ["figures/fig1_snapshots.pdf", "figures/fig1_snapshots.png",
+                              "figures/work_precision.pdf"]
+    assert doc["data"] == ["data/fig1_snapshots.csv", "data/verdicts.csv"]
+    assert doc["timings"] == {"pdf": 1.5}
+    unbuilt = written_report(tmp_path, build=False).to_dict()
+    assert unbuilt["pdf"] is None and unbuilt["pages"] == 0
+    assert unbuilt["pdf_note"].startswith("not built: no TeX found; build it with: cd ")
+
+
+def test_report_json_prints_the_reports_to_dict(tmp_path, monkeypatch, capsys):
+    """``granaudit report --json``: Report.to_dict(), with collect's summary and timings."""
+    from types import SimpleNamespace
+
+    import report.document
+    import verification.bundle
+    from granaudit.cli import main
+
+    rep = written_report(tmp_path / "out")
+    bundle = SimpleNamespace(audit={"summary": {"holds": 3}}, timings={"sweep": (2.0, True)})
+    monkeypatch.setattr(verification.bundle, "collect", lambda **kw: bundle)
+    monkeypatch.setattr(report.document, "write_report", lambda *a, **kw: rep)
+    assert main(["report", "--out", str(tmp_path / "out"), "--quick", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    expected = rep.to_dict()
+    assert {k: doc[k] for k in expected if k != "timings"} == {
+        k: v for k, v in expected.items() if k != "timings"}
+    assert doc["timings"] == {"sweep": 2.0, "pdf": 1.5} and doc["cached"] == ["sweep"]
+    assert doc["summary"] == {"holds": 3} and doc["quick"] is True
+
+
 def test_bad_out_is_exit_2(tmp_path):
     target = tmp_path / "a-file"
     target.write_text("x")

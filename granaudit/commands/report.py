@@ -52,7 +52,6 @@ def run(args) -> int:
     out = _validated(args)
     from granaudit.output import emit_json
     from granaudit.progress import ProgressBar
-    from report.build import how_to_build
     from report.document import write_report
     from verification.bundle import collect
     from verification.cache import Cache
@@ -64,18 +63,8 @@ def run(args) -> int:
                          executor=pool)
         rep = write_report(bundle, out, args.title, build=not args.no_pdf, progress=bar.tick,
                            figure_cache=cache.folder / "figures" if cache else None)
-    b = rep.build
-    doc = {
-        "out": str(out), "tex": str(out / rep.tex),
-        "pdf": str(b.pdf) if b and b.pdf else None,
-        "pdf_note": (b.error if b and b.error else "" if b else
-                     "not built: no TeX found; build it with: " + how_to_build(out)),
-        "pages": b.pages if b else 0, "undefined_references": b.undefined if b else [],
-        "tex_inputs": b.inputs if b else [],
-        "figures": ([f.pdf for f in rep.figures] + [f.png for f in rep.figures]
-                    + rep.work_precision),
-        "data": [f.csv for f in rep.figures] + rep.tables,
-        "summary": bundle.audit["summary"], "quick": args.quick,
+    doc = {  # the written report (report.document.Report.to_dict), and what collect did
+        **rep.to_dict(), "summary": bundle.audit["summary"], "quick": args.quick,
         "timings": {**{k: v[0] for k, v in bundle.timings.items()}, **rep.timings},
         "cached": [k for k, v in bundle.timings.items() if v[1]],
         "wall_s": time.perf_counter() - start,
@@ -84,6 +73,6 @@ def run(args) -> int:
         emit_json(doc)
     else:
         _summary(doc)
-        if b is None and not args.no_pdf:
+        if rep.build is None and not args.no_pdf:
             print(doc["pdf_note"])
-    return 1 if b is not None and not b.ok else 0
+    return 1 if rep.build is not None and not rep.build.ok else 0
