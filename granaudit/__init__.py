@@ -8,6 +8,7 @@
     exps = ga.measure_exponents(ga.depth_scene(1.5, 0.1, N=200))  # fitted depth exponents
     audit = ga.run_audit()                        # every claim's Verdict
     ga.write_report(ga.collect(quick=True), "audit-report")  # (README: From Python)
+    ga.plot_pulse(traj)                           # figures for a notebook (examples/)
 
 Each name is the object where it lives (``API`` says where), imported on first use (module
 ``__getattr__``), so ``import granaudit`` and ``granaudit --help`` load no numpy.  Results
@@ -40,6 +41,9 @@ API = {  # name -> the module it lives in (verification/bundle.py etc.)
     "Bundle": "verification.bundle", "collect": "verification.bundle",
     "write_report": "report.document",
     "cross_check": "verification.lammps_check",
+    "cached_study": "verification.depth", "assert_exponent": "verification.testing",
+    "plot_pulse": "report.plots", "plot_power_laws": "report.plots",
+    "plot_running_exponents": "report.plots",
 }
 __all__ = sorted(API)
 
