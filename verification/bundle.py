@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-import shutil
 import tempfile
 import time
 from collections.abc import Callable
@@ -23,6 +22,7 @@ from dataclasses import asdict, dataclass, field
 from theory.request import NumericRequest, asymptotic_request
 from theory.simulation import IMPULSE_SCAN
 from verification.cache import Cache, json_safe
+from verification.lammps_check import engine_key
 from verification.provenance import provenance
 from verification.regimes import beyond, map_against_claims, regime_runs
 from verification.report_jobs import (
@@ -196,8 +196,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                          dict(p=FIG_P, v_i=FIG_VI, N=grid["N"])),
             "spectrum": (spectrum_job, (SPECTRUM_P, ladder), dict(p=SPECTRUM_P, ladder=ladder)),
             "hankel": (hankel_job, (hp, hx), dict(p=hp, x=hx)),
-            # keyed by the lmp found: installing LAMMPS later is not hidden by the cache
-            "lammps": (lammps_job, (), dict(lmp=shutil.which("lmp") or "")),
+            # keyed by the LAMMPS found: installing LAMMPS later is not hidden by the cache
+            "lammps": (lammps_job, (), dict(lmp=engine_key())),
         }
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}

@@ -199,6 +199,18 @@ def engine(exe: str | None = None, ranks: int = 1):
     return module if module is not None else find_lmp(exe)
 
 
+def engine_key(exe: str | None = None) -> str:
+    """Which LAMMPS engine(exe) would run, named without loading it (a cache key): the
+    module's version, an lmp's path, or "" where there is none."""
+    version = lammps_inprocess.version_of("lammps")
+    if exe is None and version is not None:
+        return f"lammps module {version}"
+    try:
+        return find_lmp(exe)
+    except LammpsMissing:
+        return ""
+
+
 def run_deck(deck: Deck, folder: str, exe: str | None = None, ranks: int = 1,
              timeout: float | None = None) -> tuple[LammpsSeries, dict, dict]:
     """Run the deck written in ``folder`` on engine(exe, ranks): the series, which LAMMPS

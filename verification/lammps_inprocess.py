@@ -46,7 +46,7 @@ class Frames:
     info: dict
 
 
-def _version(dist: str) -> str | None:
+def version_of(dist: str) -> str | None:
     try:
         return metadata.version(dist)
     except metadata.PackageNotFoundError:
@@ -55,7 +55,7 @@ def _version(dist: str) -> str | None:
 
 def _preload_mpi() -> None:
     """Load the mpich wheel's libmpi.so.12 (if any) so that liblammps.so finds it."""
-    if _version("mpich") is None:
+    if version_of("mpich") is None:
         return
     for f in metadata.files("mpich") or ():
         if str(f).endswith("libmpi.so.12"):
@@ -65,7 +65,7 @@ def _preload_mpi() -> None:
 
 def load():
     """The ``lammps`` module, ready to use; None where it is not installed or cannot load."""
-    if _version("lammps") is None:
+    if version_of("lammps") is None:
         return None
     try:
         _preload_mpi()
@@ -80,11 +80,11 @@ def info(lammps, lmp, log: str) -> dict:
     with open(log) as fh:
         version = re.match(r"LAMMPS \((.+)\)", fh.readline())
     compiler = lmp.get_os_info().strip().splitlines()[1:]
-    mpich = _version("mpich")
+    mpich = version_of("mpich")
     mpi = f"MPICH {mpich} (PyPI mpich)" if mpich and lmp.has_mpi_support else None
     return {"engine": "python-module", "path": os.path.dirname(lammps.__file__),
             "lammps_version": version.group(1) if version else str(lmp.version()),
-            "build": "; ".join([f"PyPI lammps {_version('lammps')}", *compiler]),
+            "build": "; ".join([f"PyPI lammps {version_of('lammps')}", *compiler]),
             "mpi": mpi, "has_mpi": mpi is not None,
             "packages": [p for p in ("GRANULAR", "OPENMP") if lmp.has_package(p)]}
 
