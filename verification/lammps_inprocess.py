@@ -110,7 +110,6 @@ def run(deck: Deck, folder: str, timeout: float | None = None) -> Frames:
     try:
         lmp.commands_list(setup_lines(deck, folder))
         lmp.commands_list(["run 0", "log none"])  # setup: step 0's forces, the dump's first frame
-        lmp.flush_buffers()
         about = info(lammps, lmp, log)
         frames.append(_frame(lmp, grains, deck.scene.N + 1))
         for _ in range(deck.plan.steps // every):
