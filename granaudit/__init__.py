@@ -19,27 +19,30 @@ from __future__ import annotations
 
 import importlib
 
-API = {  # name -> the module it lives in (verification/bundle.py etc.)
+API = {  # name -> the module it lives in (verification/collect/bundle.py etc.)
     "Scene": "numerics.scene",
     "Plan": "numerics.plan", "make_plan": "numerics.plan",
     "Trajectory": "numerics.trajectory", "simulate": "numerics.trajectory",
     "NumericalFailure": "numerics.trajectory",
-    "Observables": "verification.observables", "measure": "verification.observables",
-    "leading_peaks": "verification.observables",
-    "PowerLawFit": "verification.fits", "fit_power_law": "verification.fits",
-    "depth_scene": "verification.exponents", "measure_exponents": "verification.exponents",
-    "theory_exponents": "verification.exponents", "reflection_times": "verification.exponents",
-    "sweep": "verification.sweep", "regime_summary": "verification.sweep",
-    "failed_points": "verification.sweep",
-    "cluster_executor": "verification.cluster",
-    "Cache": "verification.cache",
+    "Observables": "verification.measure.observables",
+    "measure": "verification.measure.observables",
+    "leading_peaks": "verification.measure.observables",
+    "PowerLawFit": "verification.measure.fits", "fit_power_law": "verification.measure.fits",
+    "depth_scene": "verification.measure.exponents",
+    "measure_exponents": "verification.measure.exponents",
+    "theory_exponents": "verification.measure.exponents",
+    "reflection_times": "verification.measure.exponents",
+    "sweep": "verification.runs.sweep", "regime_summary": "verification.runs.sweep",
+    "failed_points": "verification.runs.sweep",
+    "cluster_executor": "verification.runs.cluster",
+    "Cache": "store.cache",
     "Claim": "theory.claims", "CLAIMS": "theory.claims",
     "Audit": "theory.audit", "run_audit": "theory.audit", "check_claim": "theory.audit",
     "Verdict": "theory.verdict",
-    "numeric_results": "verification.verdicts",
-    "Bundle": "verification.bundle", "collect": "verification.bundle",
+    "numeric_results": "verification.decide.verdicts",
+    "Bundle": "verification.collect.bundle", "collect": "verification.collect.bundle",
     "write_report": "report.document",
-    "cross_check": "verification.lammps_check",
+    "cross_check": "verification.measure.lammps_check",
 }
 __all__ = sorted(API)
 

@@ -1,5 +1,5 @@
 """Where a subcommand's grid runs: ``--workers K`` local processes, or ``--scheduler ADDRESS``
-a dask.distributed cluster (verification/cluster.py); shared by sweep, report and
+a dask.distributed cluster (verification/runs/cluster.py); shared by sweep, report and
 audit --numerics."""
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ def validate(args) -> None:
                              "workers are its own")
         if not args.scheduler.strip():
             raise ValueError("--scheduler must name an address, e.g. tcp://host:8786")
-        from verification.cluster import distributed_module
+        from verification.runs.cluster import distributed_module
 
         distributed_module()
 
@@ -37,7 +37,7 @@ def cluster(args) -> Iterator[Executor | None]:
     if args.scheduler is None:
         yield None
         return
-    from verification.cluster import cluster_executor
+    from verification.runs.cluster import cluster_executor
 
     with cluster_executor(args.scheduler) as executor:
         yield executor
@@ -45,7 +45,7 @@ def cluster(args) -> Iterator[Executor | None]:
 
 @contextlib.contextmanager
 def grid_executor(args) -> Iterator[Executor | None]:
-    """The cluster, or ``--workers`` processes, or None (verification/sweep.py's own pool)."""
+    """The cluster, or ``--workers`` processes, or None (verification/runs/sweep.py's own pool)."""
     if args.workers is None:
         with cluster(args) as executor:
             yield executor

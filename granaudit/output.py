@@ -6,7 +6,7 @@ import json
 import sys
 from collections.abc import Iterable, Sequence
 
-from verification.cache import json_safe
+from store.cache import json_safe
 
 
 def emit_json(document) -> None:

@@ -1,8 +1,9 @@
 """The work-precision frontier as data: the cheapest (integrator, step) for an accuracy.
 
 ``frontier.json`` beside this file is written by ``granaudit precision --write-frontier``
-(verification/frontier.py) from the integrator studies of verification/integrator_study.py; it
-records the command and the date.  Per integrator it holds the ladder of steps
+(verification/precision/frontier.py) from the integrator studies of
+verification/precision/integrator_study.py; it records the command and the date.  Per
+integrator it holds the ladder of steps
 (dt omega_max; rtol for dop853) with the worst err_traj over the studied scenes (the
 paper's, p = 4 at v_i = 1e-3, p = 3/2 at v_i = 1 where contacts open) and the wall time
 on the paper's scene.

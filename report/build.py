@@ -17,7 +17,7 @@ import subprocess
 import tempfile
 from dataclasses import dataclass, field
 
-from verification.atomic_file import copy_file
+from store.atomic_file import copy_file
 
 TIMEOUT_S = 300  # a run of pdflatex on this report takes seconds; a hang is an error
 UNDEFINED = re.compile(r"(Reference|Citation) `[^']*' on page \d+ undefined|"

@@ -49,7 +49,7 @@ def _tex_or_text(c: dict, key: str) -> Tex:
 
 
 def _asymptotic(answer: dict | None) -> dict | None:
-    """The verdict as h -> infinity (verification/verdicts.py), with its colour."""
+    """The verdict as h -> infinity (verification/decide/verdicts.py), with its colour."""
     if not answer:
         return None
     return {"verdict": answer["verdict"], "color": VERDICT_COLORS[answer["verdict"]],

@@ -2,7 +2,7 @@
 asymptotic exponents against each theory, how the verdicts changed from the paper's depth to
 h -> infinity, and the numbers the synthesis states.
 
-Arrangement only: every number comes from ``Bundle.depth`` (verification/bundle.py
+Arrangement only: every number comes from ``Bundle.depth`` (verification/collect/bundle.py
 ``depth_document``) and the audit rows' ``asymptotic`` answers.
 """
 
@@ -121,8 +121,8 @@ def synthesis(bundle) -> dict:
 
 def _nearest_counts(rows: list[dict]) -> dict:
     """How many (p, observable) points each law is nearest to (smallest |z|); a point counts
-    for every law that coincides with the nearest one there (verification/verdicts.py)."""
-    from verification.verdicts import nearest_laws
+    for every law that coincides with the nearest one there (verification/decide/verdicts.py)."""
+    from verification.decide.verdicts import nearest_laws
 
     out = dict.fromkeys(THEORIES, 0)
     for r in rows:

@@ -1,4 +1,4 @@
-"""The audit report: a Bundle (verification/bundle.py) -> DIR/audit.tex, figures, data, PDF.
+"""The audit report: a Bundle (verification/collect/bundle.py) -> DIR/audit.tex, figures, data, PDF.
 
 ``write_report(bundle, out, title)`` draws the figures, writes the CSV behind every figure
 and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pdf
@@ -21,8 +21,8 @@ from report import figures as F
 from report.build import BuildResult, build_pdf, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
 from report.latex import Tex, escape, render
+from store.atomic_file import write_text
 from theory.verdict import LATEX_COLOURS
-from verification.atomic_file import write_text
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"

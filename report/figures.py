@@ -22,8 +22,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from store.atomic_file import copy_file, write_file, write_text  # noqa: E402
 from theory.verdict import FIT_HEX  # noqa: E402
-from verification.atomic_file import copy_file, write_file, write_text  # noqa: E402
 
 OBSERVABLES = ("A_max", "v_max", "T_max", "N_lead")
 LABELS = {"A_max": "A_max (displacement)", "v_max": "v_max (grain velocity)",

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 import pathlib
 
-from verification.atomic_file import write_file
+from store.atomic_file import write_file
 
 ERRORS = (("err_traj", "trajectory error"), ("err_obs", "leading-peak error"),
           ("err_exp", "exponent error"))
@@ -17,7 +17,7 @@ def _finite(x) -> bool:
 
 
 def _save(fig, folder: pathlib.Path, stem: str) -> list[pathlib.Path]:
-    """Each format written atomically (verification/atomic_file.py): never half a file."""
+    """Each format written atomically (store/atomic_file.py): never half a file."""
     return [write_file(folder / f"{stem}.{ext}",
                        lambda tmp, ext=ext: fig.savefig(tmp, format=ext, dpi=150,
                                                         bbox_inches="tight"))
@@ -25,8 +25,9 @@ def _save(fig, folder: pathlib.Path, stem: str) -> list[pathlib.Path]:
 
 
 def scene_words() -> dict[str, str]:
-    """The study scenes of verification/integrator_study.py in its own words (for the titles)."""
-    from verification.integrator_study import SCENES
+    """The study scenes of verification/precision/integrator_study.py in its own words (for
+    the titles)."""
+    from verification.precision.integrator_study import SCENES
 
     return {s.name: s.why for s in SCENES}
 

@@ -12,7 +12,7 @@ import pytest
 
 import granaudit as ga
 from granaudit.cli import main
-from verification.cache import json_safe
+from store.cache import json_safe
 
 README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
 

@@ -1,9 +1,9 @@
-"""verification/atomic_file.py: whole files or none, never a temporary file left behind."""
+"""store/atomic_file.py: whole files or none, never a temporary file left behind."""
 
 import numpy as np
 import pytest
 
-from verification.atomic_file import copy_file, write_file, write_text
+from store.atomic_file import copy_file, write_file, write_text
 
 
 def test_text_is_written_and_replaces_the_old_file(tmp_path):

@@ -2,7 +2,7 @@
 
 import json
 
-from verification.cache import Cache, code_version
+from store.cache import Cache, code_version
 
 
 def test_round_trip_and_keys(tmp_path):

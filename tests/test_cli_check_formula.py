@@ -7,7 +7,7 @@ import pytest
 
 from granaudit.cli import main
 from theory.exponents import OBSERVABLE_EXPONENTS, SETS
-from verification.formula import parse_formula
+from verification.decide.formula import parse_formula
 
 N = "400"  # the smallest chain with eight one-decade windows (a second per study)
 

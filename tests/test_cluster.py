@@ -1,4 +1,4 @@
-"""A sweep on a dask.distributed cluster (verification/cluster.py, ``--scheduler``): the same
+"""A sweep on a dask.distributed cluster (verification/runs/cluster.py, ``--scheduler``): the same
 JSON as the process pool's, timings aside; refusals are one line and exit 2."""
 
 import importlib
@@ -14,8 +14,8 @@ import distributed  # the cluster extra is in the test extra: CI has it
 import pytest
 
 from granaudit.cli import main
-from verification import cluster
-from verification.cluster import check_workers, cluster_executor
+from verification.runs import cluster
+from verification.runs.cluster import check_workers, cluster_executor
 
 GRID = ["--p", "1.5:2:2", "--vi", "0.1", "--N", "300", "--no-cache", "--json"]
 

@@ -1,4 +1,4 @@
-"""The depth study (verification/depth.py): running exponents and the extrapolation on
+"""The depth study (verification/measure/depth.py): running exponents and the extrapolation on
 synthetic power laws with known corrections, p = 1 against the closed form, and the quoted
 error against a chain four times longer."""
 
@@ -14,7 +14,7 @@ from scipy.optimize import minimize_scalar
 from numerics.linear import harmonic_closed_form
 from numerics.scene import Scene
 from theory.leading_pulse import correction_exponent
-from verification.depth import (
+from verification.measure.depth import (
     H_MIN,
     MIN_WINDOWS,
     TOP,
@@ -24,7 +24,7 @@ from verification.depth import (
     study,
     windows,
 )
-from verification.fits import FitError
+from verification.measure.fits import FitError
 
 N_SYN = 100_000
 H = np.unique(np.round(np.geomspace(1, N_SYN, 81))).astype(float)  # 16 per decade, as recorded

@@ -12,7 +12,7 @@ from numerics.plan import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import simulate
-from verification.observables import leading_peaks, measure
+from verification.measure.observables import leading_peaks, measure
 
 
 @pytest.mark.parametrize("p", [1.5, 4.0])

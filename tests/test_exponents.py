@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from theory.verdict import fit_verdict as verdict
-from verification.exponents import compare, depth_scene, measure_exponents
-from verification.observables import READINGS
+from verification.measure.exponents import compare, depth_scene, measure_exponents
+from verification.measure.observables import READINGS
 
 
 @pytest.fixture(scope="module")

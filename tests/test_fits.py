@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from verification.fits import FitError, fit_power_law
+from verification.measure.fits import FitError, fit_power_law
 
 
 @given(st.floats(-2, 2), st.floats(1e-3, 1e3))

@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from verification.formula import P, parse_formula
+from verification.decide.formula import P, parse_formula
 
 
 @pytest.mark.parametrize(("text", "expected"), [

@@ -11,7 +11,7 @@ from numerics.plan import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import simulate
-from verification.observables import READINGS, measure
+from verification.measure.observables import READINGS, measure
 
 SCENE = Scene(p=1.5, v_i=1e-3, N=6000, integrator="pefrl")
 

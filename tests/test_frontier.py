@@ -1,6 +1,6 @@
-"""The frontier (numerics/frontier.py, verification/frontier.py) and the plan's --accuracy:
-interpolation inside the measured ladder only, the cheapest method wins, explicit choices
-win, and the choice keeps its promise on a fresh run."""
+"""The frontier (numerics/frontier.py, verification/precision/frontier.py) and the plan's
+--accuracy: interpolation inside the measured ladder only, the cheapest method wins, explicit
+choices win, and the choice keeps its promise on a fresh run."""
 
 import dataclasses
 import math
@@ -10,9 +10,9 @@ import pytest
 from numerics.frontier import choose, load, step_for
 from numerics.plan import make_plan
 from numerics.scene import Scene
-from verification.accuracy_check import check_accuracy
-from verification.frontier import accuracy_at, defaults, table
-from verification.integrator_study import SCENES
+from verification.precision.accuracy_check import check_accuracy
+from verification.precision.frontier import accuracy_at, defaults, table
+from verification.precision.integrator_study import SCENES
 
 
 def synthetic(methods: dict) -> dict:

@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from theory.exponents import SETS
-from verification.exponents import depth_scene, measure_exponents
+from verification.measure.exponents import depth_scene, measure_exponents
 
 GOLDEN = json.loads((pathlib.Path(__file__).parent / "golden" / "exponents.json").read_text())
 
@@ -54,7 +54,7 @@ def test_resimulated_extrapolation_stays_inside_its_error_bar():
     """The reduced study (p = 3/2, N = 8000, seconds) re-simulated: X_inf within the pinned
     error; and the pinned reduced X_inf agrees with the deep one (N = 1e5) within the budget."""
     from theory.verdict import Z_BUDGET
-    from verification.depth import study
+    from verification.measure.depth import study
 
     pinned = ASYMPTOTIC["reduced"]
     doc = study(pinned["p"], pinned["v_i"], pinned["N"])

@@ -1,4 +1,4 @@
-"""verification/lammps_check.py and ``granaudit lammps`` against Debian's LAMMPS (lmp).
+"""verification/measure/lammps_check.py and ``granaudit lammps`` against Debian's LAMMPS (lmp).
 
 CI installs the lammps package (.ci/run); without lmp these tests fail with the install
 hint rather than pass unseen.  Each of LAMMPS's known traps has a test that shows it on a
@@ -19,8 +19,8 @@ import pytest
 import numerics.lammps_deck as lammps_deck
 from numerics.lammps_deck import INPUT_FILE, make_deck, write_deck
 from numerics.scene import Scene
-from verification import lammps_check
-from verification.lammps_check import INSTALL_HINT, cross_check, mpi_command, run_lammps
+from verification.measure import lammps_check
+from verification.measure.lammps_check import INSTALL_HINT, cross_check, mpi_command, run_lammps
 
 SMALL = Scene(p=1.5, v_i=0.1, N=200, record=(2, 10, 50, 150))
 
@@ -175,8 +175,8 @@ def test_provenance_reports_the_check_or_why_not(lmp):
 def test_the_reports_provenance_carries_the_cross_check():
     """verification/report_jobs.lammps_job: the small Hertzian chain in both engines, within
     the stated tolerances, or the reason it could not run (never silent)."""
-    from verification.lammps_check import provenance
-    from verification.report_jobs import lammps_job
+    from verification.collect.report_jobs import lammps_job
+    from verification.measure.lammps_check import provenance
 
     doc = lammps_job()
     assert doc["available"] and doc["ok"], doc

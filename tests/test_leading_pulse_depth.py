@@ -13,8 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from theory.exponents import OBSERVABLE_EXPONENTS, SETS
-from verification.depth import study
-from verification.formula import ASYMPTOTIC_VI, compare
+from verification.decide.formula import ASYMPTOTIC_VI, compare
+from verification.measure.depth import study
 
 N = 32000
 P = st.fractions(min_value=Fraction(9, 8), max_value=Fraction(5, 2), max_denominator=8)

@@ -1,11 +1,11 @@
-"""Leading peaks refined between samples (verification/observables.py)."""
+"""Leading peaks refined between samples (verification/measure/observables.py)."""
 
 import numpy as np
 import pytest
 
 from numerics.scene import Scene
 from numerics.trajectory import simulate
-from verification.observables import first_peak, leading_peaks
+from verification.measure.observables import first_peak, leading_peaks
 
 
 @pytest.mark.parametrize("h", [0.2, 0.1, 0.05])
@@ -35,7 +35,7 @@ def test_a_depth_study_grain_is_read_on_its_own_times_up_to_its_last_sample():
     """Per-grain times (a column each) and NaN after the last recorded sample."""
     from types import SimpleNamespace
 
-    from verification.observables import grain_series, leading_lobe
+    from verification.measure.observables import grain_series, leading_lobe
 
     t = np.stack([np.arange(6) * 0.1, 5.0 + np.arange(6) * 0.2], axis=1)
     u = np.array([[0, 1], [1, 2], [2, 3], [1, 4], [np.nan, np.nan], [np.nan, np.nan]], float)

@@ -14,10 +14,10 @@ import pytest
 
 from granaudit.cli import main
 from numerics.plan import commensurate_step, make_plan
-from verification.common_grid import common_grid, run_point
-from verification.integrator_study import SCENES
-from verification.speedup import wall_at
-from verification.trajectory_error import Reference, errors
+from verification.precision.common_grid import common_grid, run_point
+from verification.precision.integrator_study import SCENES
+from verification.precision.speedup import wall_at
+from verification.precision.trajectory_error import Reference, errors
 
 
 @pytest.fixture(scope="module")

@@ -1,6 +1,6 @@
-"""The regime map against both theories and the claim verdicts (verification/regimes.py)."""
+"""The regime map against both theories and the claim verdicts (verification/decide/regimes.py)."""
 
-from verification.regimes import beyond, map_against_claims, regime_runs
+from verification.decide.regimes import beyond, map_against_claims, regime_runs
 
 
 def point(p, v_i, z, z_alt):

@@ -16,8 +16,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from granaudit.cli import main
-from verification.cache import Cache
-from verification.sweep import JOB
+from store.cache import Cache
+from verification.runs.sweep import JOB
 
 NUMBERS = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(repr),

@@ -130,10 +130,11 @@ def test_bad_out_is_exit_2(tmp_path):
 
 @pytest.mark.slow
 def test_full_grid_covers_every_scene_the_verdicts_need():
-    """The report's sweep holds every scene verification/verdicts.py asks for (reuse, speed)."""
+    """The report's sweep holds every scene verification/decide/verdicts.py asks for (reuse,
+    speed)."""
     from theory.audit import run_audit
-    from verification.bundle import FULL
-    from verification.verdicts import _grid
+    from verification.collect.bundle import FULL
+    from verification.decide.verdicts import _grid
 
     need = _grid(run_audit().requests())
     have = {(float(p), float(v), FULL["N"]) for v, ps in FULL["grid"].items() for p in ps}

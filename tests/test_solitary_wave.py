@@ -1,4 +1,4 @@
-"""verification/solitary_wave.py: the horizontal chain carries a solitary wave of constant
+"""verification/measure/solitary_wave.py: the horizontal chain carries a solitary wave of constant
 speed, peak and width with V ~ v_m^((p-1)/(p+1)); the vertical chain does not; energy and
 momentum balance in both."""
 
@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from verification import solitary_wave as W
+from verification.measure import solitary_wave as W
 
 
 @pytest.fixture(scope="module")

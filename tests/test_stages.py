@@ -1,10 +1,10 @@
-"""The report's stage runner (verification/stages.py) and provenance (provenance.py)."""
+"""The report's stage runner (verification/collect/stages.py) and provenance (provenance.py)."""
 
 import pytest
 
-from verification.cache import Cache
-from verification.provenance import PACKAGES, provenance
-from verification.stages import Stages, background
+from store.cache import Cache
+from verification.collect.provenance import PACKAGES, provenance
+from verification.collect.stages import Stages, background
 
 
 def test_a_stage_runs_once_then_reads_the_cache(tmp_path):

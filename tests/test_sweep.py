@@ -2,8 +2,8 @@
 
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-from verification.cache import Cache
-from verification.sweep import regime_summary, sweep
+from store.cache import Cache
+from verification.runs.sweep import regime_summary, sweep
 
 PS, VIS, N = (1.5, 2.0), (0.1,), 300
 

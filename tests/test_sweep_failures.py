@@ -7,9 +7,9 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 from numerics.trajectory import NumericalFailure
-from verification import sweep as sweep_module
-from verification.cache import Cache
-from verification.sweep import JOB, failed_points, sweep
+from store.cache import Cache
+from verification.runs import sweep as sweep_module
+from verification.runs.sweep import JOB, failed_points, sweep
 
 
 def test_a_failed_point_keeps_the_others_and_is_not_cached(tmp_path, monkeypatch):

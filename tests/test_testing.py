@@ -1,12 +1,12 @@
-"""verification/testing.py: assert_exponent passes on the measured exponent, fails with the
+"""granaudit/testing.py: assert_exponent passes on the measured exponent, fails with the
 numbers on a wrong formula, and reads the cache when warm (no simulation)."""
 
 import pytest
 
-import verification.depth as depth_module
-from verification.cache import Cache
-from verification.formula import ASYMPTOTIC_VI
-from verification.testing import assert_exponent
+import verification.measure.depth as depth_module
+from granaudit.testing import assert_exponent
+from store.cache import Cache
+from verification.decide.formula import ASYMPTOTIC_VI
 
 N = 400  # the smallest chain with eight one-decade windows (seconds)
 

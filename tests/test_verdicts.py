@@ -5,7 +5,7 @@ import math
 import pytest
 
 from theory.request import NumericRequest, Scenes
-from verification import verdicts
+from verification.decide import verdicts
 
 
 def request(kind, p_values, observables, v_i=0.1, cause=None):
@@ -50,8 +50,8 @@ def test_nonlinearity_as_the_cause_needs_the_deviation_to_vanish_when_linear():
 
 @pytest.mark.slow
 def test_every_needs_numerics_claim_gets_a_computed_verdict(tmp_path):
+    from store.cache import Cache
     from theory.audit import run_audit
-    from verification.cache import Cache
 
     audit = run_audit()
     claims = audit.to_json(latex=False)["claims"]

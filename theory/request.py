@@ -1,7 +1,7 @@
 """What a claim asks of the simulations where numbers must decide: a typed request.
 
 theory names the observables, the scenes (p values, v_i, N: the numbers of the claim's
-transcription) and the comparison; verification/verdicts.py answers each request by its kind:
+transcription) and the comparison; verification/decide/verdicts.py answers each request by its kind:
 
 * ``fit``: one fitted exponent of the paper (text after [HJK eq. 19]) reproduced;
 * ``agreement-up-to``: measured exponents agree with theory at every listed p (Fig. 3);
@@ -22,7 +22,7 @@ transcription) and the comparison; verification/verdicts.py answers each request
   constant speed and shape with Nesterenko's speed law, the vertical one does not;
 * ``asymptotic-exponent``: an exponent claim's law as h -> infinity (design.md: the laws are
   statements as h -> infinity): the exponents X_inf of its observables at its p values, from
-  depth studies (verification/depth.py), against the paper's law and the alternatives.
+  depth studies (verification/measure/depth.py), against the paper's law and the alternatives.
   ``asymptotic_requests`` makes one per exponent claim, beside its request at the paper's depth.
 """
 

@@ -1,7 +1,7 @@
 """``granaudit audit``: every claim of the paper with its computed verdict (theory/audit.py).
 
 ``--numerics`` lets the harness answer the typed requests of the ``needs-numerics`` claims (the
-paper's fitted exponents, Fig. 3) from simulations, cached (verification/verdicts.py); the
+paper's fitted exponents, Fig. 3) from simulations, cached (verification/decide/verdicts.py); the
 symbolic audit runs once.
 """
 
@@ -16,7 +16,7 @@ def add_arguments(parser) -> None:
                         help="decide the needs-numerics claims by simulation (cached)")
     parser.add_argument("--asymptotic", action="store_true",
                         help="with --numerics: each exponent claim's verdict as h -> infinity "
-                             "too, from depth studies (verification/depth.py, cached)")
+                             "too, from depth studies (verification/measure/depth.py, cached)")
     parser.add_argument("--depth-N", type=int, default=None, dest="depth_N",
                         help="with --asymptotic: chain length of the depth studies "
                              "(default: theory/request.py DEPTH_N)")
@@ -39,10 +39,10 @@ def run(args) -> int:
     audit, asymptotic = run_audit(), {}
     if args.numerics:
         from granaudit.progress import ProgressBar
+        from store.cache import Cache
         from theory.request import asymptotic_requests
-        from verification.cache import Cache
-        from verification.precision import cached_document
-        from verification.verdicts import asymptotic_results, numeric_results
+        from verification.decide.verdicts import asymptotic_results, numeric_results
+        from verification.precision.document import cached_document
 
         cache = Cache(args.cache_dir)
         with executor.grid_executor(args) as pool, ProgressBar() as bar:
@@ -57,7 +57,7 @@ def run(args) -> int:
     if args.json:
         doc = audit.to_dict()
         if asymptotic:
-            from verification.verdicts import with_asymptotic
+            from verification.decide.verdicts import with_asymptotic
 
             doc = with_asymptotic(doc, asymptotic)
         emit_json(doc)

@@ -9,8 +9,8 @@ import sys
 
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
-from verification.cache import Cache
-from verification.observables import READINGS
+from store.cache import Cache
+from verification.measure.observables import READINGS
 
 
 def add_arguments(parser) -> None:
@@ -55,7 +55,7 @@ def _ps(text: str) -> tuple[float, ...]:
 
 
 def _measure(ps, args, depth, bar) -> dict:
-    from verification.formula import ASYMPTOTIC_VI, PAPER_VI, measured
+    from verification.decide.formula import ASYMPTOTIC_VI, PAPER_VI, measured
 
     vi = args.vi if args.vi is not None else (
         ASYMPTOTIC_VI if depth.mode == "asymptotic" else PAPER_VI)
@@ -65,7 +65,7 @@ def _measure(ps, args, depth, bar) -> dict:
 
 
 def _check(args, text: str) -> int:
-    from verification.formula import compare, parse_depth, parse_formula
+    from verification.decide.formula import compare, parse_depth, parse_formula
 
     if args.observable not in READINGS:
         raise ValueError(f"--observable must be one of {', '.join(READINGS)}, "
@@ -114,7 +114,7 @@ def _table(doc: dict, depth) -> None:
 
 
 def _known(args) -> int:
-    from verification.formula import known_formulas, parse_depth, rank
+    from verification.decide.formula import known_formulas, parse_depth, rank
 
     labels = [x.strip() for x in (args.depth or "asymptotic,paper").split(",") if x.strip()]
     depths = [parse_depth(x, args.N if x == "asymptotic" else None) for x in labels]

@@ -1,12 +1,12 @@
 """``granaudit depth``: running exponents in one-decade windows and the exponent as
-h -> infinity (verification/depth.py), against each theory set, cached like sweeps."""
+h -> infinity (verification/measure/depth.py), against each theory set, cached like sweeps."""
 
 from __future__ import annotations
 
 from granaudit.commands.exponents import _fmt
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
-from verification.cache import Cache
+from store.cache import Cache
 
 
 def add_arguments(parser) -> None:
@@ -42,7 +42,7 @@ def _rows(doc: dict):
 
 def run(args) -> int:
     from numerics.scene import Scene
-    from verification.depth import cached_study, windows
+    from verification.measure.depth import cached_study, windows
 
     Scene(p=args.p, v_i=args.vi, N=args.N)  # validates
     windows(args.N)

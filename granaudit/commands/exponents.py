@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from granaudit.output import emit_json, emit_table
-from verification.exponents import INTEGRATOR, depth_scene, measure_exponents
+from verification.measure.exponents import INTEGRATOR, depth_scene, measure_exponents
 
 
 def add_arguments(parser) -> None:

@@ -40,7 +40,7 @@ def run(args) -> int:
             print("\n".join(doc["deck"]["files"]))
             print(f"run it: cd {folder} && lmp -in in.chain   (or mpirun -np K lmp -in in.chain)")
         return 0
-    from verification.lammps_check import LammpsFailed, LammpsMissing, cross_check
+    from verification.measure.lammps_check import LammpsFailed, LammpsMissing, cross_check
 
     try:
         doc = cross_check(scene, folder, exe=args.lmp, ranks=args.ranks)

@@ -8,7 +8,7 @@ import pathlib
 
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
-from verification.cache import json_safe
+from store.cache import json_safe
 
 
 def add_arguments(parser) -> None:
@@ -29,8 +29,8 @@ def _fmt(x, spec: str = ".2e") -> str:
 
 def compute(args) -> dict:
     """The document, from the cache when the code and arguments are unchanged."""
-    from verification.cache import Cache
-    from verification.precision import JOB, precision_document
+    from store.cache import Cache
+    from verification.precision.document import JOB, precision_document
 
     cache = Cache()
     key = dict(quick=bool(args.quick), repeat=int(args.repeat))
@@ -46,7 +46,7 @@ def compute(args) -> dict:
 
 def write_outputs(doc: dict, folder: str) -> list[str]:
     from report.work_precision import write_work_precision_diagrams
-    from verification.atomic_file import write_text
+    from store.atomic_file import write_text
 
     out = pathlib.Path(folder)
     out.mkdir(parents=True, exist_ok=True)
@@ -64,7 +64,7 @@ def run(args) -> int:
         writable_folder(args.out)
     doc = compute(args)
     if args.write_frontier:
-        from verification import frontier
+        from verification.precision import frontier
 
         doc["frontier"]["made_by"] = ("granaudit precision --write-frontier"
                                       + (" --quick" if args.quick else ""))

@@ -1,6 +1,6 @@
 """``granaudit report --out DIR``: the whole audit as LaTeX, figures, data and (with TeX) PDF.
 
-Collects every result (verification/bundle.py, cached), writes the report (report/), and
+Collects every result (verification/collect/bundle.py, cached), writes the report (report/), and
 prints a summary table: verdict counts, the files, the page count and the wall times.
 Exit 0 when the report was written (and built, where TeX exists), 1 when the PDF build
 failed or left undefined references, 2 on bad input.
@@ -54,8 +54,8 @@ def run(args) -> int:
     from granaudit.progress import ProgressBar
     from report.build import how_to_build
     from report.document import write_report
-    from verification.bundle import collect
-    from verification.cache import Cache
+    from store.cache import Cache
+    from verification.collect.bundle import collect
 
     start = time.perf_counter()
     cache = None if args.no_cache else Cache(args.cache_dir)

@@ -12,8 +12,8 @@ from granaudit.progress import ProgressBar
 from numerics.integrators import INTEGRATORS
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
-from verification.atomic_file import write_file
-from verification.observables import leading_peaks
+from store.atomic_file import write_file
+from verification.measure.observables import leading_peaks
 
 
 def grain_list(text: str) -> tuple[int, ...]:
@@ -56,7 +56,7 @@ def scene_of(args) -> Scene:
 
 
 def save_npz(path: str, traj: Trajectory) -> None:
-    """Write the series atomically (verification/atomic_file.py)."""
+    """Write the series atomically (store/atomic_file.py)."""
     write_file(path, lambda tmp: np.savez(
         tmp, t=traj.t, grains=traj.grains, u=traj.u, v=traj.v, a=traj.a, energy=traj.energy,
         energy_t=traj.energy_t, snapshot_t=traj.snapshot_t, snapshot_u=traj.snapshot_u,

@@ -7,9 +7,15 @@ from granaudit.commands.exponents import _fmt, verdict_style
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
 from granaudit.ranges import p_range, value_list
-from verification.cache import Cache
-from verification.exponents import depth_scene
-from verification.sweep import DEFAULT_P, DEFAULT_VI, failed_points, regime_summary, sweep_scenes
+from store.cache import Cache
+from verification.measure.exponents import depth_scene
+from verification.runs.sweep import (
+    DEFAULT_P,
+    DEFAULT_VI,
+    failed_points,
+    regime_summary,
+    sweep_scenes,
+)
 
 
 def add_arguments(parser) -> None:

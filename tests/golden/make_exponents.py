@@ -3,10 +3,10 @@
     .venv/bin/python tests/golden/make_exponents.py                 # everything
     .venv/bin/python tests/golden/make_exponents.py --part asymptotic [--N 100000]
 
-``fits``: exponents fitted at N = 2000 over the paper's window (verification/sweep.py).
+``fits``: exponents fitted at N = 2000 over the paper's window (verification/runs/sweep.py).
 ``asymptotic``: exponents as h -> infinity with their errors, from depth studies
-(verification/depth.py) at ASYMPTOTIC_P, run in parallel, plus one REDUCED study at a small N
-that tests/test_golden.py re-simulates.  ``--part`` rewrites only that part of the file.
+(verification/measure/depth.py) at ASYMPTOTIC_P, run in parallel, plus one REDUCED study at a
+small N that tests/test_golden.py re-simulates.  ``--part`` rewrites only that part of the file.
 
 Regression anchors, not expectations: tests/test_golden.py fails when a formula changes
 or a re-simulated exponent leaves the error bar recorded here.
@@ -19,11 +19,11 @@ import pathlib
 import sys
 import time
 
+from store.atomic_file import write_text
+from store.cache import Cache, code_version
 from theory.exponents import SETS
-from verification.atomic_file import write_text
-from verification.cache import Cache, code_version
-from verification.depth import studies
-from verification.sweep import sweep
+from verification.measure.depth import studies
+from verification.runs.sweep import sweep
 
 GRID_P = (1.0, 1.5, 2.0, 3.0, 4.5, 6.0)
 V_I, N = 0.1, 2000

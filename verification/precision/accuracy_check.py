@@ -6,9 +6,9 @@ import dataclasses
 
 from numerics.integrators import INTEGRATORS
 from numerics.plan import make_plan
-from verification.common_grid import Grid, StudyScene, common_grid, run_point
-from verification.integrator_study import SCENES, make_reference
-from verification.trajectory_error import Reference, errors
+from verification.precision.common_grid import Grid, StudyScene, common_grid, run_point
+from verification.precision.integrator_study import SCENES, make_reference
+from verification.precision.trajectory_error import Reference, errors
 
 CHECK_SPAN = 10  # common grid 10x coarser for the check: the chosen step shrinks by < ~4%
 

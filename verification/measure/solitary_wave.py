@@ -28,7 +28,7 @@ import numpy as np
 from numerics.chain import ABSOLUTE, ContactLaw, relative_force
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
-from verification.observables import first_peak, grain_series
+from verification.measure.observables import first_peak, grain_series
 
 V_I_LADDER = (0.01, 0.03, 0.1, 0.3, 1.0)  # two decades of impulse for V ~ v_m^q
 FORMED = 0.2  # of N: the wave has formed (p = 3/2: v_max within 3e-6 of its plateau from grain 20)

@@ -19,8 +19,8 @@ from numerics.plan import make_plan
 from numerics.purpose import DEPTH_FIT, WorkPrecisionPoint
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
-from verification.exponents import depth_scene
-from verification.wall_time import REPEAT_BELOW, best_of
+from verification.measure.exponents import depth_scene
+from verification.precision.wall_time import REPEAT_BELOW, best_of
 
 # Steps dt omega_max = 0.25/j are sampled every j steps, at omega_max sample_dt = 0.25
 # (the plan's every = round(0.2513 j/0.25) = j for j < 96); steps 1.5/m at every step.

@@ -1,9 +1,9 @@
 """Work-precision study of every registered integrator (issue 6).
 
-Each scheme runs the study scenes on their common grid (verification/common_grid.py) at
+Each scheme runs the study scenes on their common grid (verification/precision/common_grid.py) at
 its ladder of steps dt omega_max (relative tolerances for dop853), from the integrator
 registry (numerics/integrators.py ``ladders``), and is compared with a converged
-reference, pefrl at its registered "reference" step (verification/trajectory_error.py).
+reference, pefrl at its registered "reference" step (verification/precision/trajectory_error.py).
 The reference's own error is estimated by Richardson from the finest pefrl ladder point,
 err_ref ~ err(finest) / ((dt_finest/dt_ref)^4 - 1), and is reported with the study.
 Orders: the least-squares slope of log err_traj on log dt over the points above the
@@ -19,8 +19,8 @@ import numpy as np
 
 from numerics.integrators import INTEGRATORS
 from numerics.trajectory import NumericalFailure, Trajectory
-from verification.common_grid import Grid, StudyScene, common_grid, run_point
-from verification.trajectory_error import Reference, errors
+from verification.precision.common_grid import Grid, StudyScene, common_grid, run_point
+from verification.precision.trajectory_error import Reference, errors
 
 REFERENCE_DT_OMEGA = INTEGRATORS["pefrl"].steps["reference"]
 FLOOR_FACTOR = 30.0  # points within 30x of the reference's error estimate are not fitted

@@ -1,7 +1,7 @@
 """Defaults from the work-precision frontier: the table numerics/frontier.py reads.
 
-From the integrator studies (verification/integrator_study.py): per integrator and ladder step,
-the worst err_traj over the studied scenes and the cost on the paper's scene; then, for
+From the integrator studies (verification/precision/integrator_study.py): per integrator and
+ladder step, the worst err_traj over the studied scenes and the cost on the paper's scene; then, for
 a few accuracies, the cheapest (integrator, step) meeting each, and the accuracy every
 registered default step (numerics/integrators.py dt_factor) reaches.
 """
@@ -16,7 +16,7 @@ import pathlib
 from numerics.frontier import PATH, choose
 from numerics.integrators import INTEGRATORS
 from numerics.purpose import DEPTH_FIT
-from verification.atomic_file import write_text
+from store.atomic_file import write_text
 
 ACCURACIES = (1e-3, 1e-4, 1e-5, 1e-6)  # the defaults reported: loose to tight
 COST_SCENE = "paper"
@@ -43,7 +43,8 @@ def table(studies: list[dict], command: str) -> dict:
         methods[name] = dict(knob=rows[0]["knob"], points=points)
     return dict(made_by=command, date=datetime.date.today().isoformat(),
                 note="worst err_traj over the studied scenes per step; wall time and force "
-                     f"evaluations on the {COST_SCENE!r} scene (verification/integrator_study.py)",
+                     f"evaluations on the {COST_SCENE!r} scene "
+                     "(verification/precision/integrator_study.py)",
                 scenes=sorted({r["scene"] for r in studies}), methods=methods)
 
 

@@ -1,8 +1,8 @@
 """Speed against error of every numerical method: the `granaudit precision` document.
 
 Its studies, one module each: the integrators on a common grid (verification/
-integrator_study.py, errors in verification/trajectory_error.py), the speedup against
-Gear (verification/speedup.py), the exact-solution evaluators (verification/
+integrator_study.py, errors in verification/precision/trajectory_error.py), the speedup against
+Gear (verification/precision/speedup.py), the exact-solution evaluators (verification/
 evaluator_study.py), the linear modal solution against stepping (verification/
 linear_study.py), and the frontier's defaults checked on a fresh run (verification/
 accuracy_check.py).
@@ -13,11 +13,11 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from verification.accuracy_check import check_defaults
-from verification.evaluator_study import EVALUATOR_X, evaluator_study
-from verification.integrator_study import QUICK_N, integrator_studies
-from verification.linear_study import linear_study
-from verification.speedup import speedup_vs_gear
+from verification.precision.accuracy_check import check_defaults
+from verification.precision.evaluator_study import EVALUATOR_X, evaluator_study
+from verification.precision.integrator_study import QUICK_N, integrator_studies
+from verification.precision.linear_study import linear_study
+from verification.precision.speedup import speedup_vs_gear
 
 JOB = "precision"  # its cache entries, keyed by (quick, repeat)
 REPEAT = 2  # granaudit precision's default number of timing repeats
@@ -36,7 +36,7 @@ def cached_document(cache, quick_only: bool = False, repeat: int = REPEAT) -> di
 def precision_document(quick: bool = False, repeat: int = 2,
                        progress: Callable[[str], None] | None = None) -> dict:
     """Studies, speedup against Gear, evaluator and linear studies (issue 6's JSON)."""
-    from verification import frontier
+    from verification.precision import frontier
 
     start = time.perf_counter()
     studies = integrator_studies(quick, repeat, progress)

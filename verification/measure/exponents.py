@@ -1,7 +1,7 @@
 """Fitted depth exponents of one scene, with statistical and systematic errors, against
 the theory's exponents [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
 
-Per observable (verification/observables.py) the baseline is the first reading fitted
+Per observable (verification/measure/observables.py) the baseline is the first reading fitted
 over FIT_RANGE on the baseline run.  Its statistical error is the regression's; the
 systematic error adds in quadrature, per factor, the largest shift of the exponent when
 that one factor changes: the fit range, the reading of the paper's definition, dt
@@ -24,8 +24,8 @@ from numerics.purpose import DEPTH_FIT
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate
 from theory.verdict import fit_verdict
-from verification.fits import FitError, fit_power_law
-from verification.observables import READINGS, measure
+from verification.measure.fits import FitError, fit_power_law
+from verification.measure.observables import READINGS, measure
 
 FIT_RANGE = (1 / 100, 1 / 2)  # of N: past the top's transient, well before the wall
 RANGE_VARIANTS = ((DEPTH_FIT.shallowest, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))

@@ -4,7 +4,7 @@
 ``dask worker ADDRESS`` on each machine), refuses a cluster that cannot give the same numbers
 (no workers, workers that cannot import granaudit, or workers on other code: their results
 would be cached under this code's hash), and yields ``Client.get_executor()``, which
-verification/sweep.py takes unchanged.  A worker lost for good mid-run (dask's KilledWorker)
+verification/runs/sweep.py takes unchanged.  A worker lost for good mid-run (dask's KilledWorker)
 ends the run as a BrokenExecutor, as a process pool's lost worker does.  dask is an optional
 extra: without it the refusal says how to install it.
 """
@@ -15,7 +15,7 @@ import contextlib
 from collections.abc import Iterator
 from concurrent.futures import BrokenExecutor, Executor
 
-from verification.cache import code_version
+from store.cache import code_version
 
 INSTALL = "pip install -e '.[cluster]' (or: pip install 'dask[distributed]')"
 CONNECT_TIMEOUT_S = 10  # a scheduler that does not answer in 10 s is not there
@@ -34,7 +34,7 @@ def distributed_module():
 
 def worker_code_version() -> str:
     """The code hash a worker would cache results under (run on each worker)."""
-    from verification import cache
+    from store import cache
 
     return cache.code_version()
 

@@ -9,7 +9,7 @@ import subprocess
 import sys
 import time
 
-from verification.cache import ROOT, code_version
+from store.cache import ROOT, code_version
 
 PACKAGES = ("numpy", "scipy", "sympy", "mpmath", "numba", "matplotlib", "python-flint",
             "jinja2", "rich")

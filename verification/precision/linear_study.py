@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 
 from numerics.integrators import INTEGRATORS
-from verification.common_grid import StudyScene, common_grid, on_grid, run_point
-from verification.integrator_study import QUICK_N
-from verification.trajectory_error import Reference
-from verification.wall_time import best_of
+from verification.precision.common_grid import StudyScene, common_grid, on_grid, run_point
+from verification.precision.integrator_study import QUICK_N
+from verification.precision.trajectory_error import Reference
+from verification.precision.wall_time import best_of
 
 LINEAR_VI = (1e-2, 1e-3, 1e-4)
 LINEAR_STEP = INTEGRATORS["pefrl"].steps["depth fit"]  # the stepping the harness runs

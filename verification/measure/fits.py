@@ -37,7 +37,7 @@ def fit_power_law(h: np.ndarray, y: np.ndarray, h_min: float, h_max: float) -> P
 
     stat_err is the textbook standard error of the slope, s / sqrt(S_xx) with
     s^2 = SSR/(n - 2): what a regression program reports, and what the paper's
-    error bars appear to be (their size matches it, see verification/exponents.py).
+    error bars appear to be (their size matches it, see verification/measure/exponents.py).
     """
     h, y = np.asarray(h, dtype=float), np.asarray(y, dtype=float)
     keep = (h >= h_min) & (h <= h_max) & np.isfinite(y) & (y > 0)

@@ -7,7 +7,7 @@ import threading
 import time
 from collections.abc import Callable
 
-from verification.cache import Cache, json_safe
+from store.cache import Cache, json_safe
 
 Progress = Callable[[str, int, int], None]
 

@@ -19,8 +19,8 @@ from concurrent.futures import (
 
 from numerics.scene import Scene
 from numerics.trajectory import NumericalFailure
-from verification.cache import Cache
-from verification.exponents import compare, depth_scene, measure_exponents, theory_exponents
+from store.cache import Cache
+from verification.measure.exponents import compare, depth_scene, measure_exponents, theory_exponents
 
 DEFAULT_P = tuple(1.0 + 5.0 * k / 20 for k in range(21))  # 1 to 6, 21 values
 DEFAULT_VI = (1e-3, 1e-2, 1e-1, 1.0)

@@ -1,19 +1,19 @@
 """A pytest helper for users' own suites: pin an exponent formula against the simulated chain.
 
-    from verification.testing import assert_exponent
+    from granaudit.testing import assert_exponent
 
     def test_displacement_law():
         assert_exponent("-(p-1)/(4*p)", "A_max", p=1.5, depth="asymptotic")
 
-The measurement is verification/formula.py's (depth studies or fits, through the same cache
+The measurement is verification/decide/formula.py's (depth studies or fits, through the same cache
 as sweeps: ``$GRANAUDIT_CACHE`` or ``~/.cache/granaudit``), so a suite of such tests is
 seconds when warm; the verdict is ``compare``'s (|z| within theory.verdict's Z_BUDGET).
 """
 
 from __future__ import annotations
 
-from verification.cache import Cache
-from verification.formula import (
+from store.cache import Cache
+from verification.decide.formula import (
     ASYMPTOTIC_VI,
     PAPER_VI,
     compare,
@@ -21,7 +21,7 @@ from verification.formula import (
     parse_depth,
     parse_formula,
 )
-from verification.observables import READINGS
+from verification.measure.observables import READINGS
 
 
 def assert_exponent(formula: str, observable: str, p: float, depth="asymptotic",

@@ -1,6 +1,6 @@
 """A disk cache of computed results, keyed by the job, its arguments and the code.
 
-Entries are JSON files written atomically (verification/atomic_file.py), so an
+Entries are JSON files written atomically (store/atomic_file.py), so an
 interrupted or concurrent writer never leaves half an entry; each holds a sha256 of its
 payload, so a corrupt entry is detected, dropped and recomputed.
 """
@@ -16,7 +16,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from verification.atomic_file import write_text
+from store.atomic_file import write_text
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CODE_PACKAGES = ("theory", "numerics", "verification")

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from numerics.trajectory import Trajectory
-from verification.common_grid import on_grid
-from verification.exponents import FIT_RANGE, reflection_times
-from verification.fits import FitError, fit_power_law
-from verification.observables import READINGS, leading_peaks, measure
+from verification.measure.exponents import FIT_RANGE, reflection_times
+from verification.measure.fits import FitError, fit_power_law
+from verification.measure.observables import READINGS, leading_peaks, measure
+from verification.precision.common_grid import on_grid
 
 CONTINUOUS = ("A_max", "v_max", "T_max")  # exponents that move continuously with the data
 

@@ -2,10 +2,11 @@
 
 The report (report/) computes nothing; this module runs the existing pieces and keeps their
 results as plain JSON-able data: the audit, symbolic checks run once, with its needs-numerics
-claims decided (theory/audit.py, verification/verdicts.py) and each claim's transcription and
-Derivation as theory rendered them; the exponent sweep over p and v_i (verification/sweep.py);
-the numerical jobs of verification/report_jobs.py; and provenance (verification/provenance.py).
-Every stage is cached (verification/stages.py, verification/cache.py, keyed by the code), so a
+claims decided (theory/audit.py, verification/decide/verdicts.py) and each claim's transcription and
+Derivation as theory rendered them; the exponent sweep over p and v_i
+(verification/runs/sweep.py); the numerical jobs of verification/collect/report_jobs.py; and
+provenance (verification/collect/provenance.py).
+Every stage is cached (verification/collect/stages.py, store/cache.py, keyed by the code), so a
 second report reads instead of computing.
 """
 
@@ -20,12 +21,11 @@ from collections.abc import Callable
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 
+from store.cache import Cache, json_safe
 from theory.request import NumericRequest, asymptotic_request
 from theory.simulation import IMPULSE_SCAN
-from verification.cache import Cache, json_safe
-from verification.provenance import provenance
-from verification.regimes import beyond, map_against_claims, regime_runs
-from verification.report_jobs import (
+from verification.collect.provenance import provenance
+from verification.collect.report_jobs import (
     THEORY_CURVE_POINTS,
     definitions,
     exponent_formulas,
@@ -35,15 +35,16 @@ from verification.report_jobs import (
     precision_studies,
     spectrum_job,
 )
-from verification.stages import Progress, Stages, background
-from verification.sweep import DEFAULT_P, DEFAULT_VI, sweep
-from verification.verdicts import asymptotic_results, with_asymptotic
+from verification.collect.stages import Progress, Stages, background
+from verification.decide.regimes import beyond, map_against_claims, regime_runs
+from verification.decide.verdicts import asymptotic_results, with_asymptotic
+from verification.runs.sweep import DEFAULT_P, DEFAULT_VI, sweep
 
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
 # The sweep: {v_i: p values}.  v_i = 0.1 is the paper's impulse, on sweep's full p grid;
-# v_i = 1e-3 (linear, verification/verdicts.py's LINEAR_VI) on every second p, which holds the
-# p of the Fig. 3 cause request (theory/checks/simulation.py), and 1.25, 1.75: the verdicts
-# then reuse the sweep.
+# v_i = 1e-3 (linear, verification/decide/verdicts.py's LINEAR_VI) on every second p, which
+# holds the p of the Fig. 3 cause request (theory/checks/simulation.py), and 1.25, 1.75: the
+# verdicts then reuse the sweep.
 # Issue 13: the regime map over all four impulses of DEFAULT_VI (1e-2 and 1 on every p) and
 # the impulse scan at p = 3/2 of the "regime of initial impulse" request.
 _SCAN = {float(v): (FIG_P,) for v in IMPULSE_SCAN}
@@ -80,7 +81,7 @@ class Bundle:
     precision: dict | None
     provenance: dict
     timings: dict = field(default_factory=dict)
-    regime_claims: list = field(default_factory=list)  # verification/regimes.py
+    regime_claims: list = field(default_factory=list)  # verification/decide/regimes.py
     regime_beyond: dict = field(default_factory=dict)
     definitions: dict = field(default_factory=dict)  # the observables' and errors' numbers
     depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
@@ -100,7 +101,7 @@ def audit_document(cache: Cache, decide: bool, wait: Callable[[], object] = lamb
     answers are applied with ``Audit.with_numerics``.
     """
     from theory.audit import run_audit
-    from verification.verdicts import numeric_results
+    from verification.decide.verdicts import numeric_results
 
     audit = run_audit()
     results = {}
@@ -143,7 +144,7 @@ def depth_document(audit: dict, quick: bool, executor: Executor, cache: Cache,
 
 
 def _sweep_all(plan: dict, executor: Executor, cache: Cache, progress=None) -> list:
-    """verification/sweep.py over ``plan["grid"]`` = {v_i: p values}, v_i ascending."""
+    """verification/runs/sweep.py over ``plan["grid"]`` = {v_i: p values}, v_i ascending."""
     total = sum(len(ps) for ps in plan["grid"].values())
     out: list = []
     for v_i in sorted(plan["grid"]):
@@ -166,7 +167,7 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
     """Gather every result of the report; the simulations run in a process pool while the
     symbolic audit runs here.  ``quick``: a small grid at N = 500, needs-numerics undecided.
     The workers start from a forkserver: a calling script needs an ``if __name__`` guard.
-    ``executor`` (e.g. a dask cluster's, verification/cluster.py) runs them instead."""
+    ``executor`` (e.g. a dask cluster's, verification/runs/cluster.py) runs them instead."""
     grid = QUICK if quick else FULL
     settings = {"quick": quick, "p": sorted({p for ps in grid["grid"].values() for p in ps}),
                 "v_i": sorted(grid["grid"]), "N": grid["N"], "figure_p": FIG_P,

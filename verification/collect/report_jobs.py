@@ -1,13 +1,13 @@
 """The numerical jobs of the report, each a top-level function a worker process can run: the
 Fig. 1/2 run at the Hertzian p = 3/2, the continuum-limit convergence (numerics/spectrum.py),
 the Hankel accuracy map (numerics/hankel_accuracy.py), the exponent formulas for Fig. 3, and
-the work-precision studies (verification/precision.py)."""
+the work-precision studies (verification/precision/document.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from verification.cache import Cache, json_safe
+from store.cache import Cache, json_safe
 
 FIG1_DEPTHS = (0.1, 0.25, 0.4, 0.55, 0.7)  # of N: where the front is in each Fig. 1 snapshot
 THEORY_CURVE_POINTS = 101
@@ -15,12 +15,12 @@ THEORY_CURVE_POINTS = 101
 
 def definitions() -> dict:
     """The numbers that define the observables, their readings and the systematic error, as
-    verification/observables.py and verification/exponents.py use them (for the report's
-    text)."""
+    verification/measure/observables.py and verification/measure/exponents.py use them (for
+    the report's text)."""
     from numerics.integrators import INTEGRATORS
     from numerics.purpose import DEPTH_FIT
-    from verification import exponents as E
-    from verification import observables as O
+    from verification.measure import exponents as E
+    from verification.measure import observables as O
 
     return {"arrival_fraction": O.ARRIVAL_FRACTION,
             "readings": {k: list(v) for k, v in O.READINGS.items()},
@@ -50,8 +50,8 @@ def figure12_job(p: float, v_i: float, N: int) -> dict:
     from numerics.plan import front_time, make_plan
     from numerics.purpose import DEPTH_FIT
     from numerics.trajectory import simulate
-    from verification.exponents import depth_scene, reflection_times
-    from verification.observables import measure
+    from verification.measure.exponents import depth_scene, reflection_times
+    from verification.measure.observables import measure
 
     traj = simulate(make_plan(depth_scene(p, v_i, N), DEPTH_FIT))
     obs = measure(traj, reflection_times(traj))
@@ -89,13 +89,13 @@ def hankel_job(ps, xs) -> dict:
 
 
 def precision_studies(cache: Cache, quick: bool) -> dict | None:
-    """The work-precision document of verification/precision.py.
+    """The work-precision document of verification/precision/document.py.
 
     The full study is used when ``granaudit precision`` has cached it; otherwise the quick
     study is run (after the sweep: its wall times need a quiet machine) and cached under the
     same key as ``granaudit precision --quick``.  A quick report runs none.
     """
-    from verification import precision
+    from verification.precision import document as precision
 
     hit = precision.cached_document(cache, quick_only=quick, repeat=precision.REPEAT)
     if hit is not None:
@@ -108,9 +108,9 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
 
 
 def lammps_job() -> dict:
-    """The LAMMPS cross-check of a small Hertzian chain (verification/lammps_check.py), for
+    """The LAMMPS cross-check of a small Hertzian chain (verification/measure/lammps_check.py), for
     the provenance: its largest differences and tolerances, or why it could not run."""
-    from verification.lammps_check import PROVENANCE_SCENE, provenance
+    from verification.measure.lammps_check import PROVENANCE_SCENE, provenance
 
     doc = provenance()
     doc["scene"] = {"p": PROVENANCE_SCENE.p, "v_i": PROVENANCE_SCENE.v_i, "N": PROVENANCE_SCENE.N}

@@ -149,13 +149,13 @@ def measured(ps, v_i: float, depth: Depth, cache=None, progress=None) -> dict:
     """{"rows": {observable: [{p, measured, err, deepest}]}, "failed": [{p, reason}]}:
     every observable at every p, at ``depth`` (cached like sweeps)."""
     if depth.mode == "asymptotic":
-        from verification.depth import studies
+        from verification.measure.depth import studies
 
         by_p = studies(ps, v_i, depth.N, cache=cache, progress=progress)
         docs = [by_p[float(p)] for p in ps]
         return {"rows": _asymptotic_rows(docs), "failed": _failures(docs)}
-    from verification.exponents import depth_scene
-    from verification.sweep import sweep_scenes
+    from verification.measure.exponents import depth_scene
+    from verification.runs.sweep import sweep_scenes
 
     results = sweep_scenes([depth_scene(p, v_i, depth.N) for p in ps], cache=cache,
                            progress=progress)

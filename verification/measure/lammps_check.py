@@ -3,7 +3,7 @@
 The deck (numerics/lammps_deck.py) uses granaudit's own plan: the same dt, steps and
 sampling, and velocity Verlet (LAMMPS fix nve) against granaudit's Stormer-Verlet
 (drift-kick-drift); both are the second-order Stormer-Verlet family.  Peaks are read from
-both series by verification/observables.py's leading_peaks.
+both series by verification/measure/observables.py's leading_peaks.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import numpy as np
 from numerics.lammps_deck import DUMP_FILE, INPUT_FILE, Deck, make_deck, write_deck
 from numerics.scene import Scene
 from numerics.trajectory import simulate
-from verification.observables import leading_peaks
+from verification.measure.observables import leading_peaks
 
 LMP = "lmp"
 INSTALL_HINT = ("LAMMPS not found: install Debian's lammps package (apt-get install lammps) "

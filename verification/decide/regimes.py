@@ -2,7 +2,7 @@
 
 The regime map colours each (p, v_i, observable) point by its own fit verdict (|z| < Z_AGREE:
 agrees), against the paper's formula and against the lattice-dispersion exponents; a claim
-verdict (verification/verdicts.py) judges a family of points against one budget |z| <
+verdict (verification/decide/verdicts.py) judges a family of points against one budget |z| <
 Z_BUDGET.  ``regime_runs`` gives the agreeing runs of p per theory; ``map_against_claims``
 counts, for each claim decided from the sweep at the paper's impulse, how the two judge the
 same points, so the report can say where and why they differ.

@@ -22,18 +22,18 @@ request is answered by its kind, in the form ``theory.audit.Audit.with_numerics`
   Z_BUDGET) form a run of at least two consecutive scanned impulses; the evidence says where
   the run ends and which observable leaves first;
 * ``integrator-error``: "the third-order Gear predictor-corrector" -> from the work-precision
-  study (verification/precision.py): holds when the Gear scheme's exponent error at its
+  study (verification/precision/document.py): holds when the Gear scheme's exponent error at its
   coarsest studied step is below the paper's smallest quoted error;
 * ``leading-signal``: "the leading amplitude of displacement corresponds to the leading part
   of each velocity signal" (Fig. 1) -> the displacement is the velocity integrated, so the
   leading peaks belong to one pulse when A_max ~ v_max T_max: holds when the fitted exponents
   satisfy e_A = e_v + e_T within Z_BUDGET combined errors;
 * ``dispersive-conserving`` and ``horizontal-soliton`` (the conclusion): one study of the
-  chain without gravity (g = 0) beside the vertical one (verification/solitary_wave.py) ->
+  chain without gravity (g = 0) beside the vertical one (verification/measure/solitary_wave.py) ->
   the vertical pulse disperses while the horizontal one keeps speed and shape, energy is
   conserved, momentum only until the wall; V ~ v_m^q with Nesterenko's q;
 * ``asymptotic-exponent`` (every exponent claim, beside its verdict at the paper's depth):
-  from depth studies (verification/depth.py), the exponents X_inf of the claim's observables
+  from depth studies (verification/measure/depth.py), the exponents X_inf of the claim's observables
   at its p values, with z = (X_inf - law)/err per theory -> ``holds`` when the paper's law
   agrees, |z| < Z_BUDGET, at every point, ``regime-limited`` when at some, ``fails`` when at
   none; the evidence names the law each point follows (smallest |z|).  ``with_asymptotic``
@@ -48,7 +48,7 @@ import math
 from theory.findings import depth_coincidence
 from theory.request import NumericRequest
 from theory.verdict import Z_BUDGET
-from verification.sweep import sweep
+from verification.runs.sweep import sweep
 
 LINEAR_VI = 1e-3  # response linear to ~1e-5 here (tests/test_trajectory.py)
 
@@ -210,19 +210,19 @@ def _integrator_error(req: NumericRequest, precision: dict | None) -> dict:
 @functools.lru_cache(maxsize=4)
 def _solitary_wave_study(p: float, v_i: float) -> dict:
     """One g = 0 beside g = 1 study per (p, v_i), shared by the two conclusion claims."""
-    from verification.solitary_wave import solitary_wave_study
+    from verification.measure.solitary_wave import solitary_wave_study
 
     return solitary_wave_study(p=p, v_i=v_i)
 
 
 def _dispersive_conserving(req: NumericRequest, results) -> dict:
-    from verification.solitary_wave import dispersive_answer
+    from verification.measure.solitary_wave import dispersive_answer
 
     return dispersive_answer(_solitary_wave_study(req.scenes.p_values[0], req.scenes.v_i))
 
 
 def _horizontal_soliton(req: NumericRequest, results) -> dict:
-    from verification.solitary_wave import no_soliton_answer
+    from verification.measure.solitary_wave import no_soliton_answer
 
     return no_soliton_answer(_solitary_wave_study(req.scenes.p_values[0], req.scenes.v_i))
 
@@ -346,7 +346,7 @@ def asymptotic_results(requests: dict[str, NumericRequest], N: int | None = None
     """({claim id: asymptotic answer}, {p: depth document}) for the asymptotic-exponent
     requests (theory/request.asymptotic_requests); the studies run once per p, in parallel
     through ``executor``, cached; ``N``: the depth to afford (default: the requests')."""
-    from verification.depth import studies as depth_studies
+    from verification.measure.depth import studies as depth_studies
 
     if not requests:
         return {}, {}

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from verification.wall_time import best_of
+from verification.precision.wall_time import best_of
 
 EVALUATOR_P = 1.5  # nu = 1/(1+p) = 0.4, the paper's Hertz chain
 EVALUATOR_X = (1.0, 30.0, 1e4)  # small, cancelling (Arb's series), and asymptotic arguments

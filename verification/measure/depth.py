@@ -2,7 +2,7 @@
 as h -> infinity from a correction-to-scaling fit (design.md: the paper's laws are statements
 as h -> infinity) [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
 
-Local exponent: the power-law slope (verification/fits.py) over ``[h0, 10 h0]``, windows
+Local exponent: the power-law slope (verification/measure/fits.py) over ``[h0, 10 h0]``, windows
 geometric from h = H_MIN up to ``TOP N``, at least MIN_WINDOWS of them.  Its error is the
 regression error with, in quadrature, the largest shift of that slope under each of: the
 other readings of the paper's definition (DEPTH_READINGS), half the recording resolution, and
@@ -33,16 +33,16 @@ from numerics.plan import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import NumericalFailure, simulate
+from store.cache import json_safe
 from theory.leading_pulse import correction_exponent
 from theory.verdict import fit_verdict
-from verification.cache import json_safe
-from verification.exponents import (
+from verification.measure.exponents import (
     reflection_times,
     subsampled,
     theory_exponents,
 )
-from verification.fits import FitError, fit_power_law
-from verification.observables import READINGS, measure
+from verification.measure.fits import FitError, fit_power_law
+from verification.measure.observables import READINGS, measure
 
 H_MIN = 10.0  # past the top's transient (the first grains are not yet a pulse)
 TOP = 1 / 2  # of N: well before the wall's echo can reach the recorded grains
@@ -298,7 +298,7 @@ def study(p: float, v_i: float, N: int, integrator: str | None = None,
 
 
 def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
-    """``study`` through the cache (verification/cache.py), keyed by scene and code."""
+    """``study`` through the cache (store/cache.py), keyed by scene and code."""
     if cache is not None:
         hit = cache.get(JOB, p=float(p), v_i=float(v_i), N=int(N))
         if hit is not None:
@@ -311,7 +311,7 @@ def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dic
 
 def studies(ps, v_i: float, N: int, executor=None, cache=None, progress=None) -> dict:
     """{p: cached_study document} for every p, the missing ones run through ``executor`` in
-    parallel (as verification/sweep.py: the cache is read and written here, the workers
+    parallel (as verification/runs/sweep.py: the cache is read and written here, the workers
     study); a p whose run fails gives {"failed": reason, "scene"}; ``progress(done, total)``
     per finished p."""
     from concurrent.futures import ProcessPoolExecutor
