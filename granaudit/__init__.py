@@ -32,7 +32,7 @@ API = {  # name -> the module it lives in (verification/collect/bundle.py etc.)
     "measure_exponents": "verification.measure.exponents",
     "theory_exponents": "verification.measure.exponents",
     "reflection_times": "verification.measure.exponents",
-    "sweep": "verification.runs.sweep", "regime_summary": "verification.runs.sweep",
+    "sweep": "verification.runs.sweep", "regime_summary": "verification.decide.regimes",
     "failed_points": "verification.runs.sweep",
     "cluster_executor": "verification.runs.cluster",
     "Cache": "store.cache",

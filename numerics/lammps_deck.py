@@ -34,6 +34,7 @@ from numerics import budget
 from numerics.chain import ContactLaw, static_overlap
 from numerics.plan import Plan, make_plan, top_compression
 from numerics.scene import Scene
+from store.atomic_file import write_text
 
 HERTZ_P = 1.5
 TABLE_FORCE_ERROR = 1e-7  # relative: at the ~1e-7 rounding floor of absolute positions
@@ -219,12 +220,4 @@ def write_deck(deck: Deck, folder: str) -> list[str]:
     files = {DATA_FILE: data_text(deck), INPUT_FILE: input_text(deck)}
     if deck.table is not None:
         files[TABLE_FILE] = table_text(deck)
-    paths = []
-    for name, text in files.items():
-        path = os.path.join(folder, name)
-        tmp = path + ".tmp"
-        with open(tmp, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-        paths.append(path)
-    return paths
+    return [str(write_text(os.path.join(folder, name), text)) for name, text in files.items()]

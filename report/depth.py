@@ -14,13 +14,13 @@ import pathlib
 import numpy as np
 
 from report import figures as F
+from theory.exponents import SETS
 
 FIGURE_P = (1.0, 1.5, 2.0, 3.0, 6.0)  # the p drawn (of those studied); the CSV has every p
-THEORIES = ("paper", "lattice_dispersion", "leading_pulse")
+THEORIES = tuple(s.field for s in SETS.values())  # the depth study's table fields
 THEORY_STYLE = {"paper": ("k", "-"), "lattice_dispersion": ("#d62728", (0, (2, 2))),
                 "leading_pulse": ("#2ca02c", (0, (5, 1, 1, 1)))}
-THEORY_LABEL = {"paper": "paper", "lattice_dispersion": "lattice dispersion",
-                "leading_pulse": "leading pulse"}
+THEORY_LABEL = {s.field: s.label for s in SETS.values()}
 
 
 def _num(x) -> float:
@@ -127,7 +127,7 @@ def _nearest_counts(rows: list[dict]) -> dict:
     out = dict.fromkeys(THEORIES, 0)
     for r in rows:
         for w in nearest_laws(r):
-            out[w.replace("-", "_")] += 1
+            out[SETS[w].field] += 1
     return out | {"points": len(rows)}
 
 

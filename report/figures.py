@@ -23,6 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from store.atomic_file import copy_file, write_file, write_text  # noqa: E402
+from theory.exponents import SETS  # noqa: E402
 from theory.verdict import FIT_HEX  # noqa: E402
 
 OBSERVABLES = ("A_max", "v_max", "T_max", "N_lead")
@@ -189,8 +190,9 @@ def _num(x) -> float:
     return float("nan") if x is None else float(x)
 
 
-REGIME_ROWS = (("paper", "", "^", 0.18), ("lattice dispersion", "_lattice_dispersion", "v",
-                                          -0.18))  # theory, z suffix, marker, row offset
+REGIME_ROWS = (("paper", SETS["paper"].suffix, "^", 0.18),
+               ("lattice dispersion", SETS["lattice-dispersion"].suffix, "v", -0.18))
+# theory, z suffix, marker, row offset
 
 
 def regime_map(sweep: list, folder: pathlib.Path) -> Figure:

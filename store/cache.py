@@ -96,6 +96,16 @@ class Cache:
         except (OSError, ValueError, KeyError, TypeError):
             return False
 
+    def get_or_compute(self, job: str, compute, refresh: bool = False, **args):
+        """``(payload, cached)``: the entry for (job, args), or ``compute()`` stored under it
+        (``refresh``: computed and stored whatever the cache holds)."""
+        hit = None if refresh else self.get(job, **args)
+        if hit is not None:
+            return hit, True
+        payload = compute()
+        self.put(job, payload, **args)
+        return payload, False
+
     def put(self, job: str, payload, **args) -> None:
         self.folder.mkdir(parents=True, exist_ok=True)
         entry = {"key": self.key(job, **args), "args": args, "sha256": _digest(payload),

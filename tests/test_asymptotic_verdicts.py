@@ -1,6 +1,6 @@
 """Verdicts as h -> infinity: the asymptotic-exponent request (theory/request.py), its answer
 from depth studies (verification/decide/verdicts.py), the depth-coincidence finding
-(theory/findings.py) and the studies over several p (verification/measure/depth.py ``studies``)."""
+(theory/findings.py) and the studies over several p (verification/runs/depth_studies.py)."""
 
 import math
 from concurrent.futures import Future
@@ -148,9 +148,9 @@ def test_asymptotic_results_runs_each_p_once(monkeypatch):
         calls.append((tuple(ps), v_i, N))
         return {p: depth_doc(p, {"A_max": 0.0, "v_max": 0.0}, N=N) for p in ps}
 
-    import verification.measure.depth
+    import verification.runs.depth_studies
 
-    monkeypatch.setattr(verification.measure.depth, "studies", fake_studies)
+    monkeypatch.setattr(verification.runs.depth_studies, "studies", fake_studies)
     reqs = {"a": asym(("A_max",), (1.5, 2.0)), "b": asym(("v_max",), (2.0, 3.0))}
     answers, docs = verdicts.asymptotic_results(reqs, N=4000)
     assert calls == [((1.5, 2.0, 3.0), DEPTH_VI, 4000)] and set(answers) == {"a", "b"}
@@ -203,7 +203,8 @@ class FailingExecutor:
 
 def test_studies_reuse_the_cache_and_record_failures(tmp_path):
     from store.cache import Cache
-    from verification.measure.depth import MIN_N, studies
+    from verification.measure.scaling import MIN_N
+    from verification.runs.depth_studies import studies
 
     cache = Cache(tmp_path)
     first = studies([1.5], DEPTH_VI, MIN_N * 2, cache=cache)

@@ -14,17 +14,17 @@ from scipy.optimize import minimize_scalar
 from numerics.linear import harmonic_closed_form
 from numerics.scene import Scene
 from theory.leading_pulse import correction_exponent
-from verification.measure.depth import (
+from verification.measure.depth import study
+from verification.measure.fits import FitError
+from verification.measure.scaling import (
     H_MIN,
     MIN_WINDOWS,
     TOP,
     asymptotic,
     correction_fit,
     running_exponents,
-    study,
     windows,
 )
-from verification.measure.fits import FitError
 
 N_SYN = 100_000
 H = np.unique(np.round(np.geomspace(1, N_SYN, 81))).astype(float)  # 16 per decade, as recorded
@@ -56,7 +56,7 @@ def test_running_exponent_follows_the_effective_exponent():
     # X = h^k (1 + c h^-w): d ln X / d ln h = k - c w h^-w / (1 + c h^-w)
     k, c, w = -0.1, 0.8, 0.5
     y = H**k * (1 + c * H**-w)
-    local = running_exponents("X", N_SYN, (H, y))
+    local = running_exponents("X", windows(N_SYN), (H, y))
     assert len(local) >= MIN_WINDOWS
     for r in local:
         lo, hi = (k - c * w * x**-w / (1 + c * x**-w) for x in (r.h_lo, r.h_hi))
@@ -78,7 +78,7 @@ def test_noise_enters_the_local_error():
     rng = np.random.default_rng(1999)
     k = 0.25
     y = H**k * np.exp(rng.normal(0, 1e-3, len(H)))
-    for r in running_exponents("X", N_SYN, (H, y)):
+    for r in running_exponents("X", windows(N_SYN), (H, y)):
         assert abs(r.exponent - k) < 4 * r.stat_err
         assert 0 < r.stat_err < 0.01
 
@@ -123,7 +123,7 @@ def test_p_one_extrapolates_to_the_exact_minus_one_third():
     h = np.unique(np.round(np.geomspace(1, TOP * N, 70))).astype(int)
     y = np.array([closed_form_v_max(int(n)) for n in h])
     w = float(correction_exponent(1))
-    local = running_exponents("v_max", N, (h.astype(float), y))
+    local = running_exponents("v_max", windows(N), (h.astype(float), y))
     fit = asymptotic((h.astype(float), y), (), w, TOP * N)
     assert abs(fit.exponent + 1 / 3) <= fit.err, (fit.exponent, fit.err)
     assert fit.err < 0.01  # five decades pin it

@@ -10,8 +10,9 @@ from numerics.scene import Scene
 from numerics.spectrum import continuum_modes, discrete_modes
 from theory import model as M
 from theory.derivation import RULES, vanishes
-from theory.exponents import SETS, mode_chain
+from theory.exponents import SETS
 from theory.leading_pulse import correction_exponent, derivation, exponents
+from theory.mode_chain import mode_chain
 
 
 def test_every_step_is_a_named_rule():
@@ -29,13 +30,13 @@ def test_free_top_mode_is_finite_and_wkb_normalizable():
 
 
 def test_excited_spectrum_exponent_is_one_half_minus_nu():
-    nu = mode_chain()["values"]["nu"]
+    nu = mode_chain().values["nu"]
     assert vanishes(derivation().top_spectral - (sp.Rational(1, 2) - nu))[0]
     assert vanishes(derivation().spectral["velocity"] - (sp.Rational(1, 2) - nu))[0]
 
 
 def test_wkb_amplitude_is_the_papers_eq10():
-    assert vanishes(derivation().amplitude - mode_chain()["mode"].amplitude_exponent)[0]
+    assert vanishes(derivation().amplitude - mode_chain().mode.amplitude_exponent)[0]
 
 
 @pytest.mark.parametrize("p, A, v, T, N", [
@@ -76,7 +77,7 @@ SLOPE_TOL = 0.01
 def test_modal_weights_at_the_top_scale_as_omega_to_one_minus_two_nu(p):
     scene = Scene(p=p, N=16000)
     w_top = 2 * np.sqrt(contact_stiffness(scene)[0] / scene.m)
-    law = float((1 - 2 * mode_chain()["values"]["nu"]).subs(M.p, p))
+    law = float((1 - 2 * mode_chain().values["nu"]).subs(M.p, p))
     for modes in (discrete_modes(scene, 16), continuum_modes(scene, 16)):
         keep = modes.omega < 0.05 * w_top
         keep[:3] = False  # modes 4.. : past the lowest, where h^gamma theta ~ 1 at the wall

@@ -3,7 +3,8 @@
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 from store.cache import Cache
-from verification.runs.sweep import regime_summary, sweep
+from verification.decide.regimes import regime_summary
+from verification.runs.sweep import sweep
 
 PS, VIS, N = (1.5, 2.0), (0.1,), 300
 

@@ -3,7 +3,7 @@ numbers on a wrong formula, and reads the cache when warm (no simulation)."""
 
 import pytest
 
-import verification.measure.depth as depth_module
+import verification.runs.depth_studies as depth_module
 from granaudit.testing import assert_exponent
 from store.cache import Cache
 from verification.decide.formula import ASYMPTOTIC_VI

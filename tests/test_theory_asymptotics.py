@@ -4,7 +4,7 @@ import sympy as sp
 
 from theory import model as M
 from theory.asymptotics import group_velocity, hankel_rule_error
-from theory.exponents import mode_chain
+from theory.mode_chain import mode_chain
 
 
 def test_dlmf_rule_error_scales_as_one_over_z():
@@ -14,7 +14,7 @@ def test_dlmf_rule_error_scales_as_one_over_z():
 
 
 def test_phase_velocity_is_local_sound_speed():
-    v = mode_chain()["phase"].v_ph
+    v = mode_chain().phase.v_ph
     c1 = M.a * sp.sqrt(M.mu_1 / M.m)
     local = M.a * sp.sqrt(M.mu_1 * (M.h / M.a) ** (1 - 1 / M.p) / M.m)
     assert sp.simplify(sp.expand_power_base(v.subs(M.c_1, c1) / local, force=True)
@@ -22,5 +22,5 @@ def test_phase_velocity_is_local_sound_speed():
 
 
 def test_group_equals_phase_in_continuum():
-    g = group_velocity(mode_chain()["mode"].phase)
+    g = group_velocity(mode_chain().mode.phase)
     assert g.ratio == 1 and g.curvature == 0

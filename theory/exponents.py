@@ -6,23 +6,27 @@ solving the paper's two relations, period and wavelength [HJK eq. 17] [HJK eq. 1
 ``lattice_dispersion_exponents()``: the auditor's alternative (theory/lattice_dispersion.py),
 equal to the paper's for 1 <= p < 3 and different for p > 3.
 
-``numeric`` / ``lambdify_exponent`` are the one bridge to numbers (sympy.lambdify; "math" by
-default, numerics may pass ``modules="numpy"``).  theory never imports numpy.
+``SETS`` is the one registry of theory sets (TheorySet: key, label, exponents, correction
+exponent, and the spellings its key takes in JSON fields); ``numeric`` / ``lambdify_exponent``
+turn an exponent into numbers through theory/bridge.py.  theory never imports numpy.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
 
 from theory import model as M
-from theory.asymptotics import asymptotic_mode, phase_velocity
-from theory.bessel import eq6_coefficients, match_bessel
+from theory.bridge import to_numbers
 from theory.claims import by_id
 from theory.grain_velocity import frequency_relation, period_and_wavelength, solve_exponents
 from theory.lattice_dispersion import exponents as _lattice
+from theory.leading_pulse import correction_exponent as _leading_pulse_correction
 from theory.leading_pulse import exponents as _leading_pulse
+from theory.mode_chain import mode_chain
 
 NAMES = ("displacement", "grain_velocity", "phase_velocity", "frequency", "period", "wavelength")
 
@@ -36,21 +40,12 @@ OBSERVABLE_EXPONENTS = {
 
 
 @lru_cache(maxsize=1)
-def mode_chain() -> dict:
-    """The Bessel/Hankel chain from the model: values, asymptotic mode, phase velocity."""
-    claims = by_id()
-    values = match_bessel(eq6_coefficients(claims)).values
-    mode = asymptotic_mode(values, claims["text:normal-mode"].asserted["frequency"])
-    return {"values": values, "mode": mode, "phase": phase_velocity(mode.phase)}
-
-
-@lru_cache(maxsize=1)
 def paper_exponents() -> dict[str, sp.Expr]:
     """The six depth exponents as the paper derives them [HJK eq. 10] [HJK eq. 11] [HJK eq. 15]
     [HJK eq. 16] [HJK eq. 17] [HJK eq. 18]."""
     chain = mode_chain()
-    a_psi = chain["mode"].amplitude_exponent
-    vph = chain["phase"].exponent
+    a_psi = chain.mode.amplitude_exponent
+    vph = chain.phase.exponent
     beta_rel = by_id()["text:beta-relation"].asserted["beta"]
     sol = solve_exponents(beta_rel, frequency_relation(a_psi)).solution
     derived = period_and_wavelength(a_psi, sol[M.beta], sol[M.alpha], vph)
@@ -63,11 +58,52 @@ def paper_exponents() -> dict[str, sp.Expr]:
 def lattice_dispersion_exponents() -> dict[str, sp.Expr]:
     """The auditor's exponents from lattice dispersion (Piecewise in p; see lattice_dispersion)."""
     chain = mode_chain()
-    return _lattice(chain["mode"].amplitude_exponent, chain["phase"].exponent)
+    return _lattice(chain.mode.amplitude_exponent, chain.phase.exponent)
 
 
-SETS = {"paper": paper_exponents, "lattice-dispersion": lattice_dispersion_exponents,
-        "leading-pulse": _leading_pulse}  # theory/leading_pulse.py: the excited spectrum
+@dataclass(frozen=True)
+class TheorySet:
+    """One set of depth exponents: its key, its label in prose, its exponents (calling the set
+    gives them) and, where derived, the exponent w of its leading correction h^-w."""
+
+    key: str
+    label: str
+    exponents: Callable[[], dict[str, sp.Expr]]
+    correction: Callable[[object], sp.Expr] | None = None
+
+    def __call__(self) -> dict[str, sp.Expr]:
+        return self.exponents()
+
+    @property
+    def field(self) -> str:
+        """The key as a JSON field name: "lattice_dispersion" (the depth study's tables)."""
+        return self.key.replace("-", "_")
+
+    @property
+    def suffix(self) -> str:
+        """The suffix of z and verdict fields in a fit's row: "" for the paper's set."""
+        return "" if self.key == "paper" else "_" + self.field
+
+
+SETS = {s.key: s for s in (
+    TheorySet("paper", "paper", paper_exponents),
+    TheorySet("lattice-dispersion", "lattice dispersion", lattice_dispersion_exponents),
+    TheorySet("leading-pulse", "leading pulse", _leading_pulse,  # theory/leading_pulse.py
+              _leading_pulse_correction),
+)}
+BY_FIELD = {s.field: s for s in SETS.values()}  # a JSON field name back to its set
+
+
+def at(p: float) -> dict[str, dict[str, float]]:
+    """{set key: {observable: exponent}} at one p: the one door from numbers into theory's
+    exponents (through ``numeric``)."""
+    return {key: {obs: float(numeric(obs, key)(p)) for obs in OBSERVABLE_EXPONENTS}
+            for key in SETS}
+
+
+def correction_at(p: float, key: str = "leading-pulse") -> float:
+    """The correction exponent w of set ``key`` at p (0 where the correction is a logarithm)."""
+    return float(SETS[key].correction(p))
 
 
 def exponent(name: str, which: str = "paper") -> sp.Expr:
@@ -75,7 +111,7 @@ def exponent(name: str, which: str = "paper") -> sp.Expr:
     name = OBSERVABLE_EXPONENTS.get(name, name)
     if which not in SETS:
         raise ValueError(f"which must be one of {tuple(SETS)}, got {which!r}")
-    table = SETS[which]()
+    table = SETS[which].exponents()
     if name not in table:
         raise ValueError(f"unknown exponent {name!r}; known: {NAMES + tuple(OBSERVABLE_EXPONENTS)}")
     return table[name]
@@ -83,11 +119,7 @@ def exponent(name: str, which: str = "paper") -> sp.Expr:
 
 def lambdify_exponent(expr: sp.Expr, modules="math"):
     """``callable(p)`` for a sympy expression in the single symbol p (sympy.lambdify)."""
-    expr = sp.sympify(expr)
-    extra = expr.free_symbols - {M.p}
-    if extra:
-        raise ValueError(f"exponent depends on more than p: {sorted(map(str, extra))}")
-    return sp.lambdify(M.p, expr, modules=modules)
+    return to_numbers(expr, (M.p,), modules=modules)
 
 
 def numeric(name_or_expr, which: str = "paper", modules="math"):

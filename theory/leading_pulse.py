@@ -106,10 +106,10 @@ def derivation() -> Derivation:
     """The whole chain of steps; attributes carry the named results (see module doc)."""
     from theory.bessel import eq6_coefficients
     from theory.claims import by_id
-    from theory.exponents import mode_chain
+    from theory.mode_chain import mode_chain
 
     d = Derivation("leading pulse with the excited spectrum")
-    values = mode_chain()["values"]
+    values = mode_chain().values
     r, weight = sturm_liouville_weight(eq6_coefficients(by_id()))
     d.add("definition", ["eq6"], weight, f"(r u')' + zeta^2 w u = 0 with r = {r}: weight w")
     d.weight = weight

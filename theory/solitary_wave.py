@@ -20,6 +20,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
+from theory.bridge import to_numbers
 from theory.derivation import Derivation, simplify_positive, vanishes
 
 s, V, B, beta, k, c = sp.symbols("s V B beta k c", positive=True)
@@ -135,5 +136,5 @@ def velocity_width(fraction=HALF) -> sp.Expr:
 
 def numeric_speed():
     """The bridge to numbers: ``callable(p, eta/m, v_m)`` -> V in grains per time
-    (sympy.lambdify, "math")."""
-    return sp.lambdify((M.p, c, v_m), solitary_wave().speed_of_velocity, modules="math")
+    (theory/bridge.py)."""
+    return to_numbers(solitary_wave().speed_of_velocity, (M.p, c, v_m))

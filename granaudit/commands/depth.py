@@ -42,10 +42,11 @@ def _rows(doc: dict):
 
 def run(args) -> int:
     from numerics.scene import Scene
-    from verification.measure.depth import cached_study, windows
+    from verification.measure.scaling import check_length
+    from verification.runs.depth_studies import cached_study
 
     Scene(p=args.p, v_i=args.vi, N=args.N)  # validates
-    windows(args.N)
+    check_length(args.N)
     cache = None if args.no_cache else Cache(args.cache_dir)
     with ProgressBar() as bar:
         doc = cached_study(args.p, args.vi, args.N, cache, progress=bar.stage("depth"))

@@ -8,14 +8,9 @@ from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
 from granaudit.ranges import p_range, value_list
 from store.cache import Cache
+from verification.decide.regimes import regime_summary
 from verification.measure.exponents import depth_scene
-from verification.runs.sweep import (
-    DEFAULT_P,
-    DEFAULT_VI,
-    failed_points,
-    regime_summary,
-    sweep_scenes,
-)
+from verification.runs.sweep import DEFAULT_P, DEFAULT_VI, failed_points, sweep_scenes
 
 
 def add_arguments(parser) -> None:

@@ -22,7 +22,7 @@ import time
 from store.atomic_file import write_text
 from store.cache import Cache, code_version
 from theory.exponents import SETS
-from verification.measure.depth import studies
+from verification.runs.depth_studies import studies
 from verification.runs.sweep import sweep
 
 GRID_P = (1.0, 1.5, 2.0, 3.0, 4.5, 6.0)

@@ -13,8 +13,9 @@ from theory.bessel import bessel_residual, eq6_coefficients, match_bessel, parse
 from theory.checks.comparison import agree, argument_dims, dims, fmt, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, exponent_of, simplify_positive, vanishes
-from theory.exponents import exponent, mode_chain
+from theory.exponents import exponent
 from theory.lattice_dispersion import MU, K, W, dispersion_relation
+from theory.mode_chain import mode_chain
 from theory.verdict import decide
 
 h = M.h
@@ -34,7 +35,7 @@ def bessel_matching(claims) -> Derivation:
 
 
 def _value_subs() -> dict:
-    v = mode_chain()["values"]
+    v = mode_chain().values
     return {M.xi: v["xi"], M.gamma: v["gamma"], M.theta: v["theta"], M.nu: v["nu"]}
 
 
@@ -112,7 +113,7 @@ def _nu(c, claims):
 
 @check("eq8")
 def _eq8(c, claims):
-    mode = mode_chain()["mode"]
+    mode = mode_chain().mode
     ok, how = vanishes(simplify_positive(c.asserted["u"].subs(_value_subs()) / mode.u) - 1)
     nus = [1 / (1 + q) for q in M.P_SAMPLES[::4]]
     err = hankel_rule_error(nus, HANKEL_Z)
@@ -126,7 +127,7 @@ def _eq8(c, claims):
 
 @check("eq9")
 def _eq9(c, claims):
-    mode = mode_chain()["mode"]
+    mode = mode_chain().mode
     ratio = simplify_positive(c.asserted["psi"].subs(_value_subs()) / mode.psi)
     lr = sp.expand_log(sp.log(ratio), force=True)
     const_h = same(sp.diff(lr, h), 0)
@@ -140,7 +141,7 @@ def _eq9(c, claims):
 
 @check("eq10")
 def _eq10(c, claims):
-    mode = mode_chain()["mode"]
+    mode = mode_chain().mode
     sym = asymptotic_mode({"xi": M.xi, "gamma": M.gamma, "theta": M.theta, "nu": M.nu},
                           M.omega).amplitude_exponent
     ok1 = same(c.asserted["exponent_xi_gamma"], sym)
@@ -152,7 +153,7 @@ def _eq10(c, claims):
 
 @check("eq11")
 def _eq11(c, claims):
-    phase = mode_chain()["phase"]
+    phase = mode_chain().phase
     ok, how = vanishes(c.asserted["v_ph"] - phase.v_ph)
     return verdict(c, decide(ok), f"-Phi_t/Phi_h of eq. 9 = {fmt(phase.v_ph)}; minus eq. 11: "
                    f"{how}", rules=("constant phase",), dims=dims(M.v_ph, c.asserted["v_ph"]),
@@ -161,7 +162,7 @@ def _eq11(c, claims):
 
 @check("text:group-velocity")
 def _group(c, claims):
-    g = group_velocity(mode_chain()["mode"].phase)
+    g = group_velocity(mode_chain().mode.phase)
     exact = same(exponent_of(g.result, h) - exponent("phase_velocity"),
                  c.asserted["group_minus_phase_exponent"]) and same(g.curvature, 0)
     omega = sp.sqrt(dispersion_relation().subs(MU, M.m * W**2))

@@ -149,7 +149,7 @@ def measured(ps, v_i: float, depth: Depth, cache=None, progress=None) -> dict:
     """{"rows": {observable: [{p, measured, err, deepest}]}, "failed": [{p, reason}]}:
     every observable at every p, at ``depth`` (cached like sweeps)."""
     if depth.mode == "asymptotic":
-        from verification.measure.depth import studies
+        from verification.runs.depth_studies import studies
 
         by_p = studies(ps, v_i, depth.N, cache=cache, progress=progress)
         docs = [by_p[float(p)] for p in ps]

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import math
 
+from theory.exponents import SETS
 from theory.verdict import Z_AGREE, Z_BUDGET
 
-THEORIES = {"paper": "", "lattice-dispersion": "_lattice_dispersion"}  # z key suffix
+THEORIES = {k: SETS[k].suffix for k in ("paper", "lattice-dispersion")}  # z field suffix
 
 
-def _runs(rows: list[tuple[float, bool]]) -> list[list[float]]:
+def runs_of(rows: list[tuple[float, bool]]) -> list[list[float]]:
+    """``[[p_lo, p_hi], ...]``: the runs of consecutive p (sorted) whose flag is true."""
     runs, start, last = [], None, None
     for p, ok in sorted(rows):
         if ok:
@@ -43,7 +45,7 @@ def regime_runs(sweep: list[dict]) -> dict:
                 ok = z is not None and math.isfinite(z) and abs(z) < Z_AGREE
                 rows.setdefault(name, {}).setdefault(f"{r['scene']['v_i']:g}", []).append(
                     (r["scene"]["p"], ok))
-        out[theory] = {name: {v: _runs(pts) for v, pts in by_v.items()}
+        out[theory] = {name: {v: runs_of(pts) for v, pts in by_v.items()}
                        for name, by_v in rows.items()}
     return out
 
@@ -81,3 +83,20 @@ def beyond(sweep: list[dict], audit: dict) -> dict:
                          and abs(o[f"z{suffix}"]) < Z_AGREE)
              for theory, suffix in THEORIES.items()}
     return {"p_max": p_max, "points": len(pts), "agree": count}
+
+
+def regime_map(results: list[dict]) -> dict:
+    """{observable: {v_i: [(p, verdict), ...]}}: where each of the paper's laws holds."""
+    out: dict = {}
+    for r in results:
+        p, v = r["scene"]["p"], r["scene"]["v_i"]
+        for name, obs in r["observables"].items():
+            out.setdefault(name, {}).setdefault(str(v), []).append((p, obs["verdict"]))
+    return out
+
+
+def regime_summary(results: list[dict]) -> dict:
+    """Per observable and v_i, the p ranges (runs of consecutive grid points) that agree."""
+    return {name: {v: runs_of([(p, verdict == "agrees") for p, verdict in rows])
+                   for v, rows in by_vi.items()}
+            for name, by_vi in regime_map(results).items()}

@@ -45,6 +45,7 @@ from __future__ import annotations
 import functools
 import math
 
+from theory.exponents import BY_FIELD
 from theory.findings import depth_coincidence
 from theory.request import NumericRequest
 from theory.verdict import Z_BUDGET
@@ -295,7 +296,7 @@ def nearest_laws(point: dict) -> list[str]:
     if not zs:
         return []
     best = min(zs, key=lambda w: abs(zs[w]))
-    return [w.replace("_", "-") for w in zs
+    return [BY_FIELD[w].key for w in zs
             if abs(point["theory"][w] - point["theory"][best]) < LAW_TIE]
 
 
@@ -321,7 +322,7 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
     N = _depth_N(studies)
 
     where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: {pt['exponent']:+.4f} +- "
-                      f"{pt['err']:.4f} (" + ", ".join(f"{w.replace('_', '-')} z = {z:+.1f}"
+                      f"{pt['err']:.4f} (" + ", ".join(f"{BY_FIELD[w].key} z = {z:+.1f}"
                                                        for w, z in pt["z"].items())
                       + f"; nearest {' = '.join(nearest_laws(pt)) or 'none'})"
                       for pt in points)
@@ -346,7 +347,7 @@ def asymptotic_results(requests: dict[str, NumericRequest], N: int | None = None
     """({claim id: asymptotic answer}, {p: depth document}) for the asymptotic-exponent
     requests (theory/request.asymptotic_requests); the studies run once per p, in parallel
     through ``executor``, cached; ``N``: the depth to afford (default: the requests')."""
-    from verification.measure.depth import studies as depth_studies
+    from verification.runs.depth_studies import studies as depth_studies
 
     if not requests:
         return {}, {}

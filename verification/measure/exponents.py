@@ -73,11 +73,11 @@ def _slope(obs, name, reading, N, frac) -> float:
 
 
 def theory_exponents(p: float) -> dict[str, dict[str, float]]:
-    """Theory's exponents per observable, through theory's one bridge (lambdify)."""
-    from theory.exponents import OBSERVABLE_EXPONENTS, SETS, numeric
+    """{observable: {theory set: exponent}} at p, through theory's one door (exponents.at)."""
+    from theory.exponents import OBSERVABLE_EXPONENTS, at
 
-    return {name: {which: float(numeric(name, which)(p)) for which in SETS}
-            for name in OBSERVABLE_EXPONENTS}
+    table = at(p)
+    return {name: {which: t[name] for which, t in table.items()} for name in OBSERVABLE_EXPONENTS}
 
 
 def fitted(runs: dict[str, Trajectory], N: int) -> dict:
@@ -112,6 +112,13 @@ def fitted(runs: dict[str, Trajectory], N: int) -> dict:
     return out
 
 
+def suffix_of(which: str) -> str:
+    """The z/verdict field suffix of a theory set (theory/exponents.py's registry)."""
+    from theory.exponents import SETS
+
+    return SETS[which].suffix
+
+
 def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
     """Add theory, z = (measured - theory)/total error and the verdict, per theory set."""
     out = {}
@@ -120,17 +127,17 @@ def compare(observables: dict, theory: dict[str, dict[str, float]]) -> dict:
         row = dict(o)
         for which, value in theory[name].items():
             z = (o["exponent"] - value) / total if total > 0 else math.nan
-            suffix = "" if which == "paper" else "_" + which.replace("-", "_")
+            suffix = suffix_of(which)
             row |= {f"theory{suffix}": value, f"z{suffix}": z, f"verdict{suffix}": fit_verdict(z)}
         out[name] = row
     return out
 
 
-def measure_exponents(scene: Scene, theory: dict | None = None) -> dict:
+def measure_exponents(scene: Scene, compare_with_theory: bool = True) -> dict:
     """Plan ``scene`` as a depth fit, run it and its variants, and fit; the
     `granaudit exponents` document.
 
-    ``theory=False`` leaves out the comparison (the sweep adds it in the parent).  With
+    ``compare_with_theory=False`` leaves out the comparison (the sweep adds it in the parent).  With
     ``scene.accuracy`` the plan picks the step (and with integrator "auto" the integrator)
     from the frontier (numerics/frontier.py); the variants keep that integrator.
     """
@@ -141,8 +148,8 @@ def measure_exponents(scene: Scene, theory: dict | None = None) -> dict:
         runs[key] = simulate(make_plan(variant, DEPTH_FIT))
     N = scene.N
     result = fitted(runs, N)
-    if theory is not False:
-        result = compare(result, theory or theory_exponents(scene.p))
+    if compare_with_theory:
+        result = compare(result, theory_exponents(scene.p))
     return {
         "scene": dict(p=scene.p, v_i=scene.v_i, N=N, integrator=plan.integrator, dt=plan.dt,
                       t_end=plan.t_end, eta=scene.eta, accuracy=scene.accuracy),
