@@ -48,7 +48,7 @@ def depth_record(scene: Scene, purpose: DepthStudy) -> tuple[int, ...]:
     if scene.record is not None:
         return scene.record
     top = purpose.deepest * scene.N
-    return tuple(n for n in default_record(scene.N) if purpose.shallowest <= n <= top)
+    return tuple(n for n in default_record(scene.N) if purpose.shallowest_grain <= n <= top)
 
 
 def depth_study_plan(scene: Scene, purpose: DepthStudy) -> Plan:
@@ -82,7 +82,7 @@ def depth_study_plan(scene: Scene, purpose: DepthStudy) -> Plan:
         window, why = front_window.choose(scene, math.inf, True, omega_1)
         why[-1] = (f"no trailing cut: recorded grain {behind[0]} would be frozen before its "
                    "recording ends")
-    t0 = front_time(scene, max(2.0, purpose.shallowest))
+    t0 = front_time(scene, max(2.0, purpose.shallowest_grain))
     t1 = front_time(scene, purpose.deepest * scene.N)
     snaps = scene.snapshots or tuple(float(t) for t in np.geomspace(t0, t1, purpose.snapshots))
     rows = tuple(sorted({min(steps, int(round(t / dt))) for t in snaps}))

@@ -194,7 +194,7 @@ def choose_snapshots(scene: Scene, purpose: Purpose, t_end: float) -> tuple[floa
     if scene.snapshots is not None:
         return scene.snapshots
     if isinstance(purpose, DepthFit):
-        t0 = front_time(scene, max(2.0, scene.N * purpose.shallowest))
+        t0 = front_time(scene, max(2.0, scene.N * purpose.shallowest_fraction))
         t1 = front_time(scene, purpose.deepest * scene.N)
         return tuple(float(t) for t in np.geomspace(t0, t1, purpose.snapshots))
     last = min(front_time(scene, scene.N), t_end)

@@ -20,16 +20,16 @@ class Run:
 
 @dataclass(frozen=True)
 class DepthFit:
-    """Leading-pulse observables against depth, fitted over h in [shallowest N, N/2].
+    """Leading-pulse observables against depth, fitted over h in [shallowest_fraction N, N/2].
 
-    Records grains geometrically down to ``deepest`` N (past every fit range, short of the
-    wall), takes ``snapshots`` velocity snapshots geometric in time between the front's
-    arrival at ``shallowest`` N (at least grain 2) and at ``deepest`` N, and steps at the
-    integrator's "depth fit" step where it has one.
+    Records grains geometrically down to ``deepest`` N (past every fit range, short
+    of the wall), takes ``snapshots`` velocity snapshots geometric in time between the front's
+    arrival at ``shallowest_fraction`` N (at least grain 2) and at ``deepest`` N, and
+    steps at the integrator's "depth fit" step where it has one.
     """
 
     name: str = "depth fit"
-    shallowest: float = 1 / 200  # of N: the shallowest fit range (verification/exponents)
+    shallowest_fraction: float = 1 / 200  # of N: the shallowest fit range (measure/exponents)
     deepest: float = 0.8
     snapshots: int = 48
     integrator: str = "pefrl"  # 4th order symplectic, the cheapest at this accuracy here
@@ -53,14 +53,14 @@ class WorkPrecisionPoint:
 class DepthStudy:
     """Leading-peak observables on a geometric grid of grains, deep into a long chain.
 
-    Records grains ``shallowest`` .. ``deepest`` N, each only while its leading pulse
+    Records grains ``shallowest_grain`` .. ``deepest`` N, each only while its pulse
     passes (numerics/front_window.py), and ``snapshots`` velocity snapshots of the leading
     part of the chain geometric in time; integrates only the window that follows the front
     at both ends where that is exact to far below the observables' accuracy.
     """
 
     name: str = "depth study"
-    shallowest: int = 10
+    shallowest_grain: int = 10
     deepest: float = 0.5
     snapshots: int = 48
     integrator: str = "pefrl"

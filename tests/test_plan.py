@@ -20,7 +20,8 @@ def test_a_depth_fit_records_down_to_its_deepest_grain_with_geometric_snapshots(
     assert plan.record == tuple(n for n in default_record(600) if n <= DEPTH_FIT.deepest * 600)
     t = np.array(plan.snapshots)
     assert len(t) == DEPTH_FIT.snapshots
-    assert np.isclose(t[0], front_time(scene, max(2.0, 600 * DEPTH_FIT.shallowest)), rtol=1e-12)
+    assert np.isclose(t[0], front_time(scene, max(2.0, 600 * DEPTH_FIT.shallowest_fraction)),
+                      rtol=1e-12)
     # geometric: equal log steps, to the roundoff of logs of ~1e1..1e3 (1e-9 relative)
     assert np.allclose(np.diff(np.log(t)), np.log(t[1] / t[0]), rtol=1e-9, atol=0)
     want = INTEGRATORS["pefrl"].steps["depth fit"] / plan.omega_max

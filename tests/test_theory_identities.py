@@ -11,9 +11,10 @@ from theory import model as M
 from theory.bessel import bessel_residual, eq6_coefficients, match_bessel
 from theory.claims import by_id
 from theory.continuum import asserted_psi_tt, continuum_limit
-from theory.exponents import lattice_dispersion_exponents, mode_chain, paper_exponents
+from theory.exponents import lattice_dispersion_exponents, paper_exponents
 from theory.grain_velocity import power_counting
 from theory.linearization import change_of_variable, force_constant
+from theory.mode_chain import mode_chain
 
 P = st.fractions(min_value=1, max_value=10, max_denominator=60).map(
     lambda f: sp.Rational(f.numerator, f.denominator))
@@ -106,7 +107,7 @@ def test_k_squared_term_dominates_at_the_papers_alpha(q):
 PSI_TT_RESIDUAL = (asserted_psi_tt(CLAIMS["eq5"].asserted,
                                    CLAIMS["text:continuum-definitions"].asserted)
                    - continuum_limit().result).doit()
-VPH_RESIDUAL = CLAIMS["eq11"].asserted["v_ph"] - mode_chain()["phase"].v_ph
+VPH_RESIDUAL = CLAIMS["eq11"].asserted["v_ph"] - mode_chain().phase.v_ph
 
 
 @given(P)

@@ -35,12 +35,14 @@ def asymptotic_mode(values: dict, frequency: sp.Expr) -> Derivation:
     xi, gam, th, nu = (values[s] for s in ("xi", "gamma", "theta", "nu"))
     z = th * M.h**gam
     u = d.add("asymptotic expansion", ["eq7"], M.h**xi * hankel1_leading(nu, z),
-              "DLMF 10.17.5")
+              "DLMF 10.17.5", key="hankel")
     envelope = simplify_positive(M.h**xi * sp.sqrt(2 / (sp.pi * z)))
     phase = z - nu * sp.pi / 2 - sp.pi / 4 - frequency * M.t
-    d.psi = d.add("substitute", ["text:normal-mode"], envelope * sp.exp(sp.I * phase))
+    d.psi = d.add("substitute", ["text:normal-mode"], envelope * sp.exp(sp.I * phase),
+                  key="psi")
     d.u, d.envelope, d.phase = u, envelope, phase
-    d.amplitude_exponent = d.add("power counting", ["eq9"], exponent_of(envelope, M.h))
+    d.amplitude_exponent = d.add("power counting", ["eq9"], exponent_of(envelope, M.h),
+                                 key="amplitude")
     return d
 
 
@@ -48,8 +50,8 @@ def phase_velocity(phase: sp.Expr) -> Derivation:
     """``dh/dt`` on a line of constant phase: ``-Phi_t / Phi_h`` [HJK eq. 11]."""
     d = Derivation("phase velocity")
     d.v_ph = d.add("constant phase", ["eq9"],
-                   simplify_positive(-sp.diff(phase, M.t) / sp.diff(phase, M.h)))
-    d.exponent = d.add("power counting", ["eq11"], exponent_of(d.v_ph, M.h))
+                   simplify_positive(-sp.diff(phase, M.t) / sp.diff(phase, M.h)), key="v_ph")
+    d.exponent = d.add("power counting", ["eq11"], exponent_of(d.v_ph, M.h), key="exponent")
     return d
 
 

@@ -32,6 +32,7 @@ class Step:
     inputs: tuple[str, ...]
     output: object
     note: str = ""
+    key: str = ""  # the step's name inside its derivation, for ``Derivation.part``
 
     def __post_init__(self) -> None:
         if self.rule not in RULES:
@@ -61,13 +62,28 @@ class Derivation:
         d.add(rule, inputs, output, note)
         return d
 
-    def add(self, rule: str, inputs, output, note: str = ""):
-        self.steps.append(Step(rule, tuple(inputs), output, note))
+    def add(self, rule: str, inputs, output, note: str = "", key: str = ""):
+        self.steps.append(Step(rule, tuple(inputs), output, note, key))
         return output
 
-    def part(self, start: int, stop: int | None = None) -> Derivation:
-        """Steps ``start:stop`` as a derivation of their own, one object per slice."""
-        stop = len(self.steps) if stop is None else stop
+    def index(self, key: str | int) -> int:
+        """The position of the step named ``key`` (an int is a position already); KeyError
+        naming the known keys."""
+        if isinstance(key, int):
+            return key
+        for i, s in enumerate(self.steps):
+            if s.key == key:
+                return i
+        raise KeyError(f"{self.name!r} has no step {key!r}; named: "
+                       f"{[s.key for s in self.steps if s.key]}")
+
+    def part(self, first: str | int, last: str | int | None = None) -> Derivation:
+        """The steps from the one named ``first`` through the one named ``last`` (default: to
+        the end) as a derivation of their own, one object per slice; positions as integers
+        are ``first:last`` as a slice."""
+        start = self.index(first)
+        stop = (len(self.steps) if last is None else
+                last if isinstance(last, int) else self.index(last) + 1)
         if (start, stop) not in self._parts:
             which = f"step {start + 1}" if stop == start + 1 else f"steps {start + 1}-{stop}"
             self._parts[start, stop] = Derivation(f"{self.name}, {which}",

@@ -66,7 +66,7 @@ def linearized_chain(convention: str) -> Derivation:
     d = Derivation(f"linearized chain, {convention}")
     exact = d.add("substitute", ["eq1", "eq2"], exact_bond_force(convention))
     zeroth = d.add("equilibrium", ["eq19"], tidy(exact.subs(EPS, 0)),
-                   "zeroth order vanishes at rest")
+                   "zeroth order vanishes at rest", key="equilibrium")
     first = sp.diff(exact, EPS).subs(EPS, 0)
     first = d.add("expand to first order", ["eq1"], sp.expand(tidy(first)))
     d.zeroth = zeroth

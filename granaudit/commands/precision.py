@@ -32,15 +32,12 @@ def compute(args) -> dict:
     from store.cache import Cache
     from verification.precision.document import JOB, precision_document
 
-    cache = Cache()
-    key = dict(quick=bool(args.quick), repeat=int(args.repeat))
-    if not args.no_cache:
-        hit = cache.get(JOB, **key)
-        if hit is not None:
-            return hit
-    with ProgressBar() as bar:
-        doc = json_safe(precision_document(args.quick, args.repeat, bar.note))
-    cache.put(JOB, doc, **key)
+    def study() -> dict:
+        with ProgressBar() as bar:
+            return json_safe(precision_document(args.quick, args.repeat, bar.note))
+
+    doc, _ = Cache().get_or_compute(JOB, study, refresh=args.no_cache, quick=bool(args.quick),
+                                    repeat=int(args.repeat))
     return doc
 
 

@@ -122,7 +122,7 @@ def _eq8(c, claims):
                    f"rule checked at z = 500 for nu = 1/(1+p), p = 1..10: max rel. error "
                    f"{err:.2e}", rules=("asymptotic expansion",),
                    dims=argument_dims(c.asserted["u"].subs(_value_subs())),
-                   derivation=mode.part(0, 1))
+                   derivation=mode.part("hankel", "hankel"))
 
 
 @check("eq9")
@@ -136,7 +136,7 @@ def _eq9(c, claims):
                    f"is {'independent' if const_h and const_t else 'not independent'} of h and "
                    f"t (ratio {fmt(ratio)})", rules=("substitute",),
                    dims=argument_dims(c.asserted["psi"].subs(_value_subs())),
-                   derivation=mode.part(1, 2))
+                   derivation=mode.part("psi", "psi"))
 
 
 @check("eq10")
@@ -148,7 +148,8 @@ def _eq10(c, claims):
     ok2 = same(c.asserted["exponent"], mode.amplitude_exponent)
     return verdict(c, decide(ok1 and ok2), f"envelope exponent h d log|u|/dh = {fmt(sym)} "
                    f"({agree(ok1)}); with xi, gamma: {fmt(mode.amplitude_exponent)} ({agree(ok2)})",
-                   rules=("asymptotic expansion", "power counting"), derivation=mode.part(2))
+                   rules=("asymptotic expansion", "power counting"),
+                   derivation=mode.part("amplitude"))
 
 
 @check("eq11")

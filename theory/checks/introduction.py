@@ -23,7 +23,7 @@ def _abstract_displacement(c, claims):
     ok = same(c.asserted["exponent"], _exp("displacement"))
     return verdict(c, decide(ok), f"asserted {fmt(c.asserted['exponent'])} vs envelope of eq. 9 "
                    f"{fmt(_exp('displacement'))}", rules=("asymptotic expansion",),
-                   derivation=mode_chain().mode.part(2))
+                   derivation=mode_chain().mode.part("amplitude"))
 
 
 @check("abstract:grain-velocity")
@@ -39,7 +39,7 @@ def _abstract_phase(c, claims):
     ok = same(c.asserted["exponent"], _exp("phase_velocity"))
     return verdict(c, decide(ok), f"asserted {fmt(c.asserted['exponent'])} vs constant phase of "
                    f"eq. 9: {fmt(_exp('phase_velocity'))}", rules=("constant phase",),
-                   derivation=mode_chain().phase.part(1))
+                   derivation=mode_chain().phase.part("exponent"))
 
 
 @check("abstract:combinations")
@@ -67,7 +67,7 @@ def _sinkovits(c, claims):
     ok = same(c.asserted["exponent"], _exp("phase_velocity"))
     return verdict(c, decide(ok), f"asserted {fmt(c.asserted['exponent'])} vs eq. 11 "
                    f"{fmt(_exp('phase_velocity'))}", rules=("constant phase",),
-                   derivation=mode_chain().phase.part(1))
+                   derivation=mode_chain().phase.part("exponent"))
 
 
 @check("intro:elastic-constant")

@@ -99,7 +99,7 @@ def _eq3(c, claims):
     return verdict(c, decide(ok_free, corrected=ok_eq3 and ratio == 1), ev, corr,
                    ("substitute", "expand to first order", "limit"),
                    dims(M.m * M.psi_ddot, c.asserted["rhs"]),
-                   derivation=chain.part(len(chain.steps) - 2),
+                   derivation=chain.part("equilibrium"),
                    finding=None if ok_free else "contact-indexing")
 
 

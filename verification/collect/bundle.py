@@ -158,7 +158,7 @@ def _sweep_all(plan: dict, executor: Executor, cache: Cache, progress=None) -> l
 def _sweep_stage(stages: Stages, plan: dict, executor: Executor) -> list:
     tick = lambda d, t: stages.tick("sweep", d, t)  # noqa: E731
     grid = {v: list(ps) for v, ps in plan["grid"].items()}
-    return stages.run("sweep", lambda: _sweep_all(plan, executor, stages.scratch, tick),
+    return stages.run("sweep", lambda: _sweep_all(plan, executor, stages.point_cache, tick),
                       grid=grid, N=plan["N"])
 
 
@@ -175,8 +175,8 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
                 "grid": {f"{v:g}": list(ps) for v, ps in sorted(grid["grid"].items())}}
     start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="granaudit-") as tmp:
-        scratch = cache or Cache(tmp)  # without a cache, the sweep and verdicts share this
-        stages = Stages(cache, progress, scratch)
+        point_cache = cache or Cache(tmp)  # without a cache, the sweep and verdicts share this
+        stages = Stages(cache, progress, point_cache)
         bundle = _collect(stages, grid, settings, quick, workers, executor)
     bundle.timings["collect"] = [time.perf_counter() - start, False]
     return bundle
@@ -184,7 +184,7 @@ def collect(quick: bool = False, cache: Cache | None = None, progress: Progress 
 
 def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
              executor: Executor | None) -> Bundle:
-    scratch = stages.scratch
+    point_cache = stages.point_cache
     # forkserver: workers never fork from this process while its threads hold locks
     pool = executor or ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
                                            mp_context=multiprocessing.get_context("forkserver"))
@@ -203,19 +203,19 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}
         swept = background(_sweep_stage, stages, grid, pool)
-        box: dict = {}
+        once: dict = {}  # the precision document, computed on first need
 
         def precision():  # once, after the sweep (its wall times need a quiet machine)
-            if "doc" not in box:
+            if "doc" not in once:
                 swept()
                 t0 = time.perf_counter()
                 stages.tick("precision", 0, 1)
-                box["doc"] = precision_studies(scratch, quick)
+                once["doc"] = precision_studies(point_cache, quick)
                 stages.timings["precision"] = [time.perf_counter() - t0, False]
                 stages.tick("precision", 1, 1)
-            return box["doc"]
+            return once["doc"]
 
-        doc = stages.run("audit", lambda: audit_document(scratch, not quick, swept, precision),
+        doc = stages.run("audit", lambda: audit_document(point_cache, not quick, swept, precision),
                          quick=quick, N=grid["N"])
         formulas = stages.run("exponents", exponent_formulas, points=THEORY_CURVE_POINTS)
         results = swept()
@@ -223,7 +223,7 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         precision = precision()
         # after the precision study (its wall times need a quiet machine): the depth study
         tick = lambda d, t: stages.tick("depth", d, t)  # noqa: E731
-        depth = depth_document(doc["audit"], quick, pool, scratch, tick)
+        depth = depth_document(doc["audit"], quick, pool, point_cache, tick)
         stages.timings["depth"] = [depth["wall_s"], depth["reused"] == depth["total"]]
         doc = doc | {"audit": with_asymptotic(doc["audit"], depth["claims"])}
     finally:

@@ -102,8 +102,9 @@ def precision_studies(cache: Cache, quick: bool) -> dict | None:
         return hit
     if quick:  # the tests' report: seconds, so only a study computed before
         return {"skipped": "quick report: the work-precision study is not run (none cached)"}
-    doc = json_safe(precision.precision_document(True, precision.REPEAT))
-    cache.put(precision.JOB, doc, quick=True, repeat=precision.REPEAT)
+    doc, _ = cache.get_or_compute(
+        precision.JOB, lambda: json_safe(precision.precision_document(True, precision.REPEAT)),
+        refresh=True, quick=True, repeat=precision.REPEAT)  # cached_document found none
     return doc
 
 

@@ -15,9 +15,9 @@ Progress = Callable[[str, int, int], None]
 class Stages:
     """Runs named stages through the cache, recording wall time and whether it was cached."""
 
-    def __init__(self, cache: Cache | None, progress: Progress | None, scratch: Cache):
+    def __init__(self, cache: Cache | None, progress: Progress | None, point_cache: Cache):
         self.cache, self.progress, self.timings = cache, progress, {}
-        self.scratch = scratch  # the sweep's per-scene cache (a temporary one without cache)
+        self.point_cache = point_cache  # the sweep's per-scene cache (temporary without cache)
         self.lock = threading.Lock()
 
     def tick(self, stage: str, done: int, total: int) -> None:
@@ -28,27 +28,25 @@ class Stages:
     def run(self, stage: str, fn: Callable[[], object], **key):
         start = time.perf_counter()
         self.tick(stage, 0, 1)
-        hit = self.cache.get(f"report-{stage}", **key) if self.cache else None
-        if hit is None:
-            value = json_safe(fn())
-            if self.cache:
-                self.cache.put(f"report-{stage}", value, **key)
-        else:
-            value = hit
-        self.timings[stage] = [time.perf_counter() - start, hit is not None]
+        def compute():
+            return json_safe(fn())
+
+        value, cached = (self.cache.get_or_compute(f"report-{stage}", compute, **key)
+                         if self.cache else (compute(), False))
+        self.timings[stage] = [time.perf_counter() - start, cached]
         self.tick(stage, 1, 1)
         return value
 
 
 def background(fn, *args):
     """Run ``fn(*args)`` in a thread; returns a callable that joins and returns (or raises)."""
-    box: dict = {}
+    outcome: dict = {}
 
     def target():
         try:
-            box["value"] = fn(*args)
+            outcome["value"] = fn(*args)
         except BaseException as exc:  # re-raised in the caller's thread
-            box["error"] = exc
+            outcome["error"] = exc
 
     thread = threading.Thread(target=target, daemon=True)
     thread.start()
@@ -56,7 +54,7 @@ def background(fn, *args):
     def join():
         while thread.is_alive():  # in steps, so that Ctrl-C reaches this thread
             thread.join(0.2)
-        if "error" in box:
-            raise box["error"]
-        return box["value"]
+        if "error" in outcome:
+            raise outcome["error"]
+        return outcome["value"]
     return join

@@ -28,7 +28,7 @@ from verification.measure.fits import FitError, fit_power_law
 from verification.measure.observables import READINGS, measure
 
 FIT_RANGE = (1 / 100, 1 / 2)  # of N: past the top's transient, well before the wall
-RANGE_VARIANTS = ((DEPTH_FIT.shallowest, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))
+RANGE_VARIANTS = ((DEPTH_FIT.shallowest_fraction, 1 / 2), (1 / 40, 3 / 4), (1 / 100, 1 / 4))
 DT_FACTOR = 2.0
 N_FACTOR = 2
 INTEGRATOR = DEPTH_FIT.integrator
