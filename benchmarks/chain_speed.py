@@ -41,7 +41,7 @@ def depth_study(exe: pathlib.Path, N: int, repeats: int) -> None:
     """granaudit's depth study against the C loop over the same window, dt and steps."""
     import time
 
-    from numerics.plan import make_plan
+    from numerics.planner import make_plan
     from numerics.purpose import DEPTH_STUDY
 
     scene = Scene(p=1.5, v_i=1e-3, N=N, integrator="pefrl")

@@ -21,7 +21,7 @@ import importlib
 
 API = {  # name -> the module it lives in (verification/collect/bundle.py etc.)
     "Scene": "numerics.scene",
-    "Plan": "numerics.plan", "make_plan": "numerics.plan",
+    "Plan": "numerics.plan", "make_plan": "numerics.planner",
     "Trajectory": "numerics.trajectory", "simulate": "numerics.trajectory",
     "NumericalFailure": "numerics.trajectory",
     "Observables": "verification.measure.observables",

@@ -11,12 +11,17 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from numerics import front_window
 from numerics.chain import ContactLaw
 from numerics.integrators import INTEGRATORS
-from numerics.plan import Plan, default_record, front_time, omega_max, top_compression
+from numerics.plan import (
+    Plan,
+    default_record,
+    front_snapshots,
+    front_time,
+    omega_max,
+    top_compression,
+)
 from numerics.purpose import DepthStudy
 from numerics.scene import Scene
 
@@ -82,9 +87,8 @@ def depth_study_plan(scene: Scene, purpose: DepthStudy) -> Plan:
         window, why = front_window.choose(scene, math.inf, True, omega_1)
         why[-1] = (f"no trailing cut: recorded grain {behind[0]} would be frozen before its "
                    "recording ends")
-    t0 = front_time(scene, max(2.0, purpose.shallowest_grain))
-    t1 = front_time(scene, purpose.deepest * scene.N)
-    snaps = scene.snapshots or tuple(float(t) for t in np.geomspace(t0, t1, purpose.snapshots))
+    snaps = scene.snapshots or front_snapshots(scene, purpose.shallowest_grain,
+                                               purpose.deepest * scene.N, purpose.snapshots)
     rows = tuple(sorted({min(steps, int(round(t / dt))) for t in snaps}))
     reasons = [f"purpose: {purpose.name}", model_why, dt_why,
                f"t_end = {t_end:.4g}: the last recorded grain's window ends ({steps} steps)",

@@ -5,7 +5,7 @@ harmonic chain (p = 1) with its order asserted from a fitted error slope, so a s
 added here is tested with no new test.
 
 This is the one table of each integrator's steps: ``steps`` maps a purpose of the plan
-(numerics/purpose.py) to its step, ``dt omega_max`` (numerics/plan.py divides by omega_max),
+(numerics/purpose.py) to its step, ``dt omega_max`` (numerics/planner.py divides by omega_max),
 and ``ladders`` holds the steps the work-precision studies run (verification/
 integrator_study.py; dop853: relative tolerances), whose measured errors are
 numerics/frontier.json.  A step chosen for an accuracy comes from that measurement.

@@ -32,7 +32,8 @@ import numpy as np
 
 from numerics import budget
 from numerics.chain import ContactLaw, static_overlap
-from numerics.plan import Plan, make_plan, top_compression
+from numerics.plan import Plan, top_compression
+from numerics.planner import make_plan
 from numerics.scene import Scene
 from store.atomic_file import write_text
 

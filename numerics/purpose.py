@@ -1,4 +1,4 @@
-"""What a run is for: the named purposes the plan understands (numerics/plan.py).
+"""What a run is for: the named purposes the planner understands (numerics/planner.py).
 
 A Scene says what is asked; a purpose says what the run will be used for, and so how the
 plan fills in what the scene leaves open (recorded grains, snapshots, the step).  Whatever

@@ -13,7 +13,8 @@ from scipy.integrate import DOP853
 from numerics import budget, chain, kernels
 from numerics.chain import ContactLaw
 from numerics.integrators import INTEGRATORS, Integrator
-from numerics.plan import Plan, make_plan
+from numerics.plan import Plan
+from numerics.planner import make_plan
 from numerics.scene import Scene
 
 CHUNK_ROWS = 2000  # samples per compiled call: progress and Ctrl-C between calls

@@ -8,7 +8,7 @@ import pytest
 
 from numerics import budget
 from numerics.depth_plan import nonlinearity
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import simulate

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import simulate

@@ -8,7 +8,7 @@ import math
 import pytest
 
 from numerics.frontier import choose, load, step_for
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.scene import Scene
 from verification.precision.accuracy_check import check_accuracy
 from verification.precision.frontier import accuracy_at, defaults, table

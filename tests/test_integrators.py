@@ -11,7 +11,7 @@ from scipy.linalg import eigh_tridiagonal
 
 from numerics.chain import ContactLaw, contact_stiffness
 from numerics.integrators import INTEGRATORS
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.reference import gear_steps, splitting_steps
 from numerics.scene import Scene
 from numerics.trajectory import _gear_start, simulate

@@ -1,4 +1,4 @@
-"""numerics/plan.py: each purpose fills in what the scene leaves open, the scene's own
+"""numerics/planner.py: each purpose fills in what the scene leaves open, the scene's own
 choices win, and a plan built once runs as it says (numerics/purpose.py)."""
 
 import dataclasses
@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from numerics.integrators import INTEGRATORS
-from numerics.plan import default_record, front_time, make_plan
+from numerics.plan import default_record, front_time
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_FIT, RUN, WorkPrecisionPoint
 from numerics.scene import Scene
 from numerics.trajectory import simulate

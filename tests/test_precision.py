@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from granaudit.cli import main
-from numerics.plan import commensurate_step, make_plan
+from numerics.plan import commensurate_step
+from numerics.planner import make_plan
 from verification.precision.common_grid import common_grid, run_point
 from verification.precision.integrator_study import SCENES
 from verification.precision.speedup import wall_at

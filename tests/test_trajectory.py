@@ -5,7 +5,7 @@ import pytest
 
 from numerics.chain import ContactLaw, static_overlap
 from numerics.integrators import INTEGRATORS
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.scene import Scene
 from numerics.trajectory import simulate
 

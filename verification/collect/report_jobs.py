@@ -47,7 +47,8 @@ def exponent_formulas() -> dict:
 
 def figure12_job(p: float, v_i: float, N: int) -> dict:
     """The Fig. 1 snapshots and Fig. 2 leading peaks of the harness's baseline run."""
-    from numerics.plan import front_time, make_plan
+    from numerics.plan import front_time
+    from numerics.planner import make_plan
     from numerics.purpose import DEPTH_FIT
     from numerics.trajectory import simulate
     from verification.measure.exponents import depth_scene, reflection_times

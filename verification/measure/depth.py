@@ -15,7 +15,7 @@ import dataclasses
 import math
 import time
 
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from numerics.trajectory import simulate

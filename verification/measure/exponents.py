@@ -19,7 +19,8 @@ import time
 
 import numpy as np
 
-from numerics.plan import Plan, front_time, make_plan
+from numerics.plan import Plan, front_time
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_FIT
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate

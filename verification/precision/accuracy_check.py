@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from numerics.integrators import INTEGRATORS
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from verification.precision.common_grid import Grid, StudyScene, common_grid, run_point
 from verification.precision.integrator_study import SCENES, make_reference
 from verification.precision.trajectory_error import Reference, errors

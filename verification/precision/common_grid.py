@@ -3,7 +3,7 @@
 All runs of one study scene share the end time t_end = K tau and sample at a multiple of
 the grid t_j = j tau, tau = COMMON_TAU / omega_max (a whole number of dop853's default
 steps), so runs and reference are compared at identical times, never through an
-interpolant.  The plan (numerics/plan.py, purpose "work-precision point") shrinks a fixed
+interpolant.  The plan (numerics/planner.py, purpose "work-precision point") shrinks a fixed
 step to the nearest commensurate one, and the point records the step used.
 """
 
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_FIT, WorkPrecisionPoint
 from numerics.scene import Scene
 from numerics.trajectory import Trajectory, simulate

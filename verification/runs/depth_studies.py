@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from numerics import budget
-from numerics.plan import make_plan
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from store.cache import json_safe
