@@ -2,7 +2,7 @@
 asymptotic exponents against each theory, how the verdicts changed from the paper's depth to
 h -> infinity, and the numbers the synthesis states.
 
-Arrangement only: every number comes from ``Bundle.depth`` (verification/bundle.py
+Arrangement only: every number comes from ``Bundle.depth`` (verification/collect/bundle.py
 ``depth_document``) and the audit rows' ``asymptotic`` answers.
 """
 
@@ -14,13 +14,13 @@ import pathlib
 import numpy as np
 
 from report import figures as F
+from theory.exponents import SETS
 
 FIGURE_P = (1.0, 1.5, 2.0, 3.0, 6.0)  # the p drawn (of those studied); the CSV has every p
-THEORIES = ("paper", "lattice_dispersion", "leading_pulse")
+THEORIES = tuple(s.field for s in SETS.values())  # the depth study's table fields
 THEORY_STYLE = {"paper": ("k", "-"), "lattice_dispersion": ("#d62728", (0, (2, 2))),
                 "leading_pulse": ("#2ca02c", (0, (5, 1, 1, 1)))}
-THEORY_LABEL = {"paper": "paper", "lattice_dispersion": "lattice dispersion",
-                "leading_pulse": "leading pulse"}
+THEORY_LABEL = {s.field: s.label for s in SETS.values()}
 
 
 def _num(x) -> float:
@@ -121,13 +121,13 @@ def synthesis(bundle) -> dict:
 
 def _nearest_counts(rows: list[dict]) -> dict:
     """How many (p, observable) points each law is nearest to (smallest |z|); a point counts
-    for every law that coincides with the nearest one there (verification/verdicts.py)."""
-    from verification.verdicts import nearest_laws
+    for every law that coincides with the nearest one there (verification/decide/verdicts.py)."""
+    from verification.decide.verdicts import nearest_laws
 
     out = dict.fromkeys(THEORIES, 0)
     for r in rows:
         for w in nearest_laws(r):
-            out[w.replace("-", "_")] += 1
+            out[SETS[w].field] += 1
     return out | {"points": len(rows)}
 
 

@@ -14,7 +14,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from verification.observables import READINGS, leading_peaks
+from verification.measure.observables import READINGS, leading_peaks
 
 OBSERVABLES = ("A_max", "v_max", "T_max", "N_lead")
 LABELS = {"A_max": "A_max (displacement)", "v_max": "v_max (grain velocity)",

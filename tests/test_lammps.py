@@ -1,7 +1,7 @@
-"""verification/lammps_check.py, verification/lammps_inprocess.py and ``granaudit lammps``
-against LAMMPS: PyPI's (the test extra's lammps[mpi]: the module in this process, and the
-venv's lmp under the venv's MPICH mpirun), or an lmp on PATH (Debian's) where that is the
-one installed.
+"""verification/measure/lammps_check.py, verification/measure/lammps_inprocess.py and
+``granaudit lammps`` against LAMMPS: PyPI's (the test extra's lammps[mpi]: the module in this
+process, and the venv's lmp under the venv's MPICH mpirun), or an lmp on PATH (Debian's) where
+that is the one installed.
 
 Without LAMMPS these tests fail with the install hint rather than pass unseen.  Each of
 LAMMPS's known traps has a test that shows it on a tiny deck and shows that the generated
@@ -22,8 +22,8 @@ import pytest
 import numerics.lammps_deck as lammps_deck
 from numerics.lammps_deck import INPUT_FILE, make_deck, write_deck
 from numerics.scene import Scene
-from verification import lammps_check, lammps_inprocess
-from verification.lammps_check import (
+from verification.measure import lammps_check, lammps_inprocess
+from verification.measure.lammps_check import (
     INSTALL_HINT,
     cross_check,
     find_lmp,
@@ -222,8 +222,8 @@ def test_provenance_reports_the_check_or_why_not(lmp):
 def test_the_reports_provenance_carries_the_cross_check():
     """verification/report_jobs.lammps_job: the small Hertzian chain in both engines, within
     the stated tolerances, or the reason it could not run (never silent)."""
-    from verification.lammps_check import provenance
-    from verification.report_jobs import lammps_job
+    from verification.collect.report_jobs import lammps_job
+    from verification.measure.lammps_check import provenance
 
     doc = lammps_job()
     assert doc["available"] and doc["ok"], doc

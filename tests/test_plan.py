@@ -1,4 +1,4 @@
-"""numerics/plan.py: each purpose fills in what the scene leaves open, the scene's own
+"""numerics/planner.py: each purpose fills in what the scene leaves open, the scene's own
 choices win, and a plan built once runs as it says (numerics/purpose.py)."""
 
 import dataclasses
@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from numerics.integrators import INTEGRATORS
-from numerics.plan import default_record, front_time, make_plan
+from numerics.plan import default_record, front_time
+from numerics.planner import make_plan
 from numerics.purpose import DEPTH_FIT, RUN, WorkPrecisionPoint
 from numerics.scene import Scene
 from numerics.trajectory import simulate
@@ -20,7 +21,8 @@ def test_a_depth_fit_records_down_to_its_deepest_grain_with_geometric_snapshots(
     assert plan.record == tuple(n for n in default_record(600) if n <= DEPTH_FIT.deepest * 600)
     t = np.array(plan.snapshots)
     assert len(t) == DEPTH_FIT.snapshots
-    assert np.isclose(t[0], front_time(scene, max(2.0, 600 * DEPTH_FIT.shallowest)), rtol=1e-12)
+    assert np.isclose(t[0], front_time(scene, max(2.0, 600 * DEPTH_FIT.shallowest_fraction)),
+                      rtol=1e-12)
     # geometric: equal log steps, to the roundoff of logs of ~1e1..1e3 (1e-9 relative)
     assert np.allclose(np.diff(np.log(t)), np.log(t[1] / t[0]), rtol=1e-9, atol=0)
     want = INTEGRATORS["pefrl"].steps["depth fit"] / plan.omega_max

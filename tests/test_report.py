@@ -151,12 +151,12 @@ def test_report_json_prints_the_reports_to_dict(tmp_path, monkeypatch, capsys):
     from types import SimpleNamespace
 
     import report.document
-    import verification.bundle
+    import verification.collect.bundle
     from granaudit.cli import main
 
     rep = written_report(tmp_path / "out")
     bundle = SimpleNamespace(audit={"summary": {"holds": 3}}, timings={"sweep": (2.0, True)})
-    monkeypatch.setattr(verification.bundle, "collect", lambda **kw: bundle)
+    monkeypatch.setattr(verification.collect.bundle, "collect", lambda **kw: bundle)
     monkeypatch.setattr(report.document, "write_report", lambda *a, **kw: rep)
     assert main(["report", "--out", str(tmp_path / "out"), "--quick", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
@@ -178,10 +178,11 @@ def test_bad_out_is_exit_2(tmp_path):
 
 @pytest.mark.slow
 def test_full_grid_covers_every_scene_the_verdicts_need():
-    """The report's sweep holds every scene verification/verdicts.py asks for (reuse, speed)."""
+    """The report's sweep holds every scene verification/decide/verdicts.py asks for (reuse,
+    speed)."""
     from theory.audit import run_audit
-    from verification.bundle import FULL
-    from verification.verdicts import _grid
+    from verification.collect.bundle import FULL
+    from verification.decide.verdicts import _grid
 
     need = _grid(run_audit().requests())
     have = {(float(p), float(v), FULL["N"]) for v, ps in FULL["grid"].items() for p in ps}

@@ -2,8 +2,9 @@
 
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-from verification.cache import Cache
-from verification.sweep import regime_summary, sweep
+from store.cache import Cache
+from verification.decide.regimes import regime_summary
+from verification.runs.sweep import sweep
 
 PS, VIS, N = (1.5, 2.0), (0.1,), 300
 

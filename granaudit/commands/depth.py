@@ -1,12 +1,12 @@
 """``granaudit depth``: running exponents in one-decade windows and the exponent as
-h -> infinity (verification/depth.py), against each theory set, cached like sweeps."""
+h -> infinity (verification/measure/depth.py), against each theory set, cached like sweeps."""
 
 from __future__ import annotations
 
 from granaudit.commands.exponents import _fmt
 from granaudit.output import emit_json, emit_table
 from granaudit.progress import ProgressBar
-from verification.cache import Cache
+from store.cache import Cache
 
 
 def add_arguments(parser) -> None:
@@ -42,10 +42,11 @@ def _rows(doc: dict):
 
 def run(args) -> int:
     from numerics.scene import Scene
-    from verification.depth import cached_study, windows
+    from verification.measure.scaling import check_length
+    from verification.runs.depth_studies import cached_study
 
     Scene(p=args.p, v_i=args.vi, N=args.N)  # validates
-    windows(args.N)
+    check_length(args.N)
     cache = None if args.no_cache else Cache(args.cache_dir)
     with ProgressBar() as bar:
         doc = cached_study(args.p, args.vi, args.N, cache, progress=bar.stage("depth"))
