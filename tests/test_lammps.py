@@ -281,3 +281,16 @@ def test_two_ranks_of_the_venvs_mpich_give_the_in_process_peaks(module, lmp, tmp
     v2 = np.array([r["v_max_lammps"] for r in two["rows"]])
     # a domain split reorders the force sums of two grains only: roundoff, far below 1e-9
     assert np.allclose(v2, v1, rtol=1e-9, atol=0)
+
+
+def test_without_mpichs_library_the_module_gives_way_to_lmp(module):
+    """lammps without its mpi extra cannot load liblammps.so (no libmpi.so.12): load() says
+    None and the cross-check runs the lmp executable instead of failing in the module."""
+    code = ("from verification.measure import lammps_check, lammps_inprocess as m\n"
+            "m._preload_mpi = lambda: None\n"
+            "print(m.load(), lammps_check.engine())")
+    env = {k: v for k, v in os.environ.items() if k != "LD_LIBRARY_PATH"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["None", find_lmp()]

@@ -64,12 +64,17 @@ def _preload_mpi() -> None:
 
 
 def load():
-    """The ``lammps`` module, ready to use; None where it is not installed or cannot load."""
+    """The ``lammps`` module, ready to use; None where it is not installed or its library
+    cannot load (lammps without its mpi extra: no libmpi.so.12)."""
     if version_of("lammps") is None:
         return None
     try:
         _preload_mpi()
         import lammps
+
+        library = os.path.join(os.path.dirname(lammps.__file__), "liblammps.so")
+        if os.path.exists(library):  # what lammps.lammps() loads, and its dependencies
+            ctypes.CDLL(library, mode=ctypes.RTLD_GLOBAL)
     except (ImportError, OSError):
         return None
     return lammps
