@@ -5,8 +5,11 @@ audit --numerics."""
 from __future__ import annotations
 
 import contextlib
+import os
 from collections.abc import Iterator
 from concurrent.futures import Executor
+
+OVERSUBSCRIBE = 8
 
 
 def add_arguments(parser) -> None:
@@ -16,10 +19,17 @@ def add_arguments(parser) -> None:
                              "needs the cluster extra: pip install -e '.[cluster]'")
 
 
+def max_workers() -> int:
+    """The most local processes a grid may ask for: OVERSUBSCRIBE per core; beyond that the
+    workers only compete for the cores (and each holds an interpreter and a chain)."""
+    return OVERSUBSCRIBE * (os.cpu_count() or 1)
+
+
 def validate(args) -> None:
     """Bad ``--workers``/``--scheduler`` (or dask missing) is refused before any work."""
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    if args.workers is not None and not 1 <= args.workers <= max_workers():
+        raise ValueError(f"--workers must be between 1 and {max_workers()} "
+                         f"({OVERSUBSCRIBE} per core), got {args.workers}")
     if args.scheduler is not None:
         if args.workers is not None:
             raise ValueError("--workers and --scheduler exclude each other: a cluster's "

@@ -9,6 +9,7 @@ or from the measured frontier (numerics/frontier.py) when the scene asks for an 
 
 from __future__ import annotations
 
+from numerics import budget
 from numerics.chain import ABSOLUTE, ContactLaw
 from numerics.depth_plan import depth_study_plan
 from numerics.integrators import INTEGRATORS, Integrator
@@ -96,7 +97,9 @@ def choose_rtol(scene: Scene, purpose: Purpose, scheme: Integrator, choice) -> f
 
 def make_plan(scene: Scene, purpose: Purpose = RUN) -> Plan:
     """Choose dt, end time, sampling, recorded grains and window for ``scene`` used for
-    ``purpose`` (numerics/purpose.py); what the scene gives explicitly wins."""
+    ``purpose`` (numerics/purpose.py); what the scene gives explicitly wins.  A chain
+    whose arrays alone exceed the memory limit is refused first (numerics/budget.py)."""
+    budget.check_size(scene)
     if isinstance(purpose, DepthStudy):
         return depth_study_plan(scene, purpose)
     law = ContactLaw.of(scene)

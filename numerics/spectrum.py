@@ -28,6 +28,7 @@ import numpy as np
 import scipy.special as sc
 from scipy.linalg import eigh_tridiagonal
 
+from numerics import budget
 from numerics.chain import contact_stiffness
 from numerics.scene import Scene
 
@@ -52,6 +53,7 @@ class Modes:
 
 def tridiagonal(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
     """(diagonal, off-diagonal) of K/m, K the stiffness matrix of [HJK eq. 3] (free top, wall)."""
+    budget.check_size(scene)  # before the arrays of N contacts
     mu = contact_stiffness(scene)
     diag = (np.concatenate(([0.0], mu[:-1])) + mu) / scene.m
     return diag, -mu[:-1] / scene.m

@@ -10,6 +10,9 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ThreadPoolExecutor
 
+from numerics import budget
+from numerics.planner import make_plan
+from numerics.purpose import DEPTH_FIT
 from numerics.scene import Scene
 from store.cache import Cache
 from verification.measure.exponents import (
@@ -69,6 +72,7 @@ def sweep_scenes(scenes: Sequence[Scene], executor: Executor | None = None,
     for s, k in zip(scenes, keys, strict=True):
         if s != depth_scene(**k):
             raise ValueError(f"a sweep runs the harness's depth-fit scenes only, got {s}")
+        budget.check(s, make_plan(s, DEPTH_FIT))  # refused here, before any worker starts
     derivation = ThreadPoolExecutor(1)
     theory_future = derivation.submit(lambda: {k["p"]: theory_exponents(k["p"]) for k in keys})
     try:
