@@ -1,6 +1,6 @@
 """The registry of time integrators for [HJK eq. 1].
 
-Every entry is checked by tests/test_integrators.py against the exact solution of the
+Every entry is checked by tests/numerics/test_integrators.py against the exact solution of the
 harmonic chain (p = 1) with its order asserted from a fitted error slope, so a scheme
 added here is tested with no new test.
 
@@ -72,7 +72,7 @@ INTEGRATORS: dict[str, Integrator] = {
         # "linear reference" 0.15: 256x below the depth-fit step's error.  "depth study"
         # 1.2: at depth the pulse is slow against omega_max and a 4th-order scheme's own
         # dispersion is O(k^4), below the lattice's k^2; halving it moves the deepest local
-        # slopes of A_max, v_max by < 1e-8 (tests/test_depth_plan.py); 1.5 is stable on
+        # slopes of A_max, v_max by < 1e-8 (tests/numerics/test_depth_plan.py); 1.5 is stable on
         # every studied scene (numerics/frontier.json)
         steps={"run": 0.3, "depth fit": 0.6, "depth study": 1.2, "reference": 0.05,
                "linear reference": 0.15},

@@ -14,7 +14,7 @@ h^xi J_{+nu} ~ h^(1/p) carries a finite flux mu u' -> const, h^xi J_{-nu} ~ cons
 mu u' ~ h -> 0: the free top selects J_{-nu}.  The wall u(H) = 0 gives
 theta H^gamma = j_{-nu,k}, the zeros of J_{-nu}, so omega_k = sqrt(mu_1/m) gamma j_{-nu,k} H^-gamma.
 With H = N + 1/2 the lowest mode's relative error is O(N^-2); putting the wall at N or N + 1
-(grains at h = n) makes it O(N^-1) (tests/test_spectrum.py fits both).
+(grains at h = n) makes it O(N^-1) (tests/numerics/test_spectrum.py fits both).
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ them, 19 in all) and every formula or quantitative statement of the abstract and
 Each claim carries the verbatim LaTeX (``quote``) and ``asserted``: a dict of sympy objects
 transcribing what the paper asserts, nothing re-derived.  The checks (theory/audit.py) compare
 ``asserted`` with what the derivation modules obtain from the model; altering a transcription
-(tests/test_theory_claims.py) must change the verdict.
+(tests/theory/test_claims.py) must change the verdict.
 """
 
 from __future__ import annotations

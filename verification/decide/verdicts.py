@@ -51,7 +51,7 @@ from theory.request import NumericRequest
 from theory.verdict import Z_BUDGET
 from verification.runs.sweep import sweep
 
-LINEAR_VI = 1e-3  # response linear to ~1e-5 here (tests/test_trajectory.py)
+LINEAR_VI = 1e-3  # response linear to ~1e-5 here (tests/numerics/test_trajectory.py)
 
 
 SWEPT = ("fit", "agreement-up-to", "deviation-at-large-p", "cause-is-nonlinearity",

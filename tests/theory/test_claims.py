@@ -14,7 +14,7 @@ from theory import model as M
 from theory.audit import check_claim
 from theory.claims import CLAIMS, by_id, equations
 
-PAPER = Path(__file__).resolve().parents[1] / "shared" / "paper"
+PAPER = Path(__file__).resolve().parents[2] / "shared" / "paper"
 if not PAPER.exists():
     PAPER = Path("/work/shared/paper")
 R = sp.Rational
@@ -154,7 +154,7 @@ def test_ansatz_phase_correction_follows_transcription():
 def test_no_verdict_is_transcribed():
     from theory.verdict import VERDICTS
 
-    source = (Path(__file__).resolve().parents[1] / "theory" / "claims.py").read_text()
+    source = (Path(__file__).resolve().parents[2] / "theory" / "claims.py").read_text()
     assert not [v for v in VERDICTS if f'"{v}"' in source]
 
 

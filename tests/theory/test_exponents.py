@@ -54,7 +54,7 @@ def test_bad_input():
 def test_theory_never_imports_numpy():
     from pathlib import Path
 
-    theory = Path(__file__).resolve().parents[1] / "theory"
+    theory = Path(__file__).resolve().parents[2] / "theory"
     offenders = [f.name for f in theory.glob("*.py")
                  if "import numpy" in f.read_text() or "from numpy" in f.read_text()]
     assert not offenders

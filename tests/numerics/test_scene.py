@@ -38,7 +38,7 @@ def test_bad_field_is_one_clear_value_error(field, value):
 @given(st.floats(allow_nan=True, allow_infinity=True))
 def test_p_is_accepted_exactly_inside_the_supported_range(p):
     """p <= 0 is meaningless; p = 0.0078 or 1e152 overflowed eta^(1/p) (found by
-    tests/test_reliability.py), so the range is bounded: P_RANGE."""
+    tests/granaudit/test_reliability.py), so the range is bounded: P_RANGE."""
     if P_RANGE[0] <= p <= P_RANGE[1]:
         assert Scene(p=p, N=2).p == p
     else:

@@ -14,7 +14,7 @@ import granaudit as ga
 from granaudit.cli import main
 from store.cache import json_safe
 
-README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
+README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
 
 
 def test_every_name_is_the_object_where_it_lives():

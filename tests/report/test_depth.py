@@ -1,6 +1,6 @@
 """The depth study in the report (report/depth.py): the running-exponent figure with its CSV,
 the asymptotic table, the verdict changes and the synthesis numbers, from a synthetic
-Bundle.depth (the quick report's full build is tests/test_report.py)."""
+Bundle.depth (the quick report's full build is tests/report/test_document.py)."""
 
 import csv
 from types import SimpleNamespace
