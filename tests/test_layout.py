@@ -17,6 +17,14 @@ MAY_IMPORT = {
     "report": {"store", "theory", "numerics", "verification", "report"},
     "granaudit": set(PACKAGES),
 }
+# verification's rooms, the same way: measure <- runs <- decide <- collect; precision reads measure
+ROOM_MAY_IMPORT = {
+    "measure": {"measure"},
+    "runs": {"measure", "runs"},
+    "precision": {"measure", "precision"},
+    "decide": {"measure", "runs", "decide"},
+    "collect": {"measure", "runs", "precision", "decide", "collect"},
+}
 MAX_LINES = 400
 MAX_DIRECT = 8  # modules directly in verification/ (design.md: rooms past about eight)
 
@@ -95,6 +103,17 @@ def test_the_import_graph_has_no_circle():
 def test_floors_import_one_way():
     bad = [f"{a} imports {b}" for a, targets in graph().items() for b in sorted(targets)
            if b.split(".")[0] not in MAY_IMPORT[a.split(".")[0]]]
+    assert not bad, "\n".join(bad)
+
+
+def room(name: str) -> str | None:
+    parts = name.split(".")
+    return parts[1] if parts[0] == "verification" and len(parts) > 1 else None
+
+
+def test_verification_rooms_import_one_way():
+    bad = [f"{a} imports {b}" for a, targets in graph().items() if room(a)
+           for b in sorted(targets) if room(b) and room(b) not in ROOM_MAY_IMPORT[room(a)]]
     assert not bad, "\n".join(bad)
 
 
