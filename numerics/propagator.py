@@ -1,0 +1,256 @@
+"""The deep propagator: the impulse response of the linearized chain [HJK eq. 3] at any depth,
+from the frequency domain.
+
+With U_n(omega) = int u_n(t) e^(i omega t) dt (Im omega > 0: the response is causal), the
+impulse v_i on the free top grain 1 at t = 0 gives
+
+    k_{n-1} (U_n - U_{n-1}) + k_n (U_n - U_{n+1}) - m omega^2 U_n = m v_i delta_{n1},
+
+k_0 = 0, k_n the stiffness of contact n below grain n (numerics/chain.py).  Grains 1..h0:
+the exact backward recursion for the ratios r_n = U_{n+1}/U_n,
+
+    r_{n-1} = k_{n-1} / (k_{n-1} + k_n - m omega^2 - k_n r_n),  U_1 = m v_i/(k_1 (1 - r_1) - m omega^2),
+
+started at h0 from the outgoing wave of numerics/lattice_wkb.py (errors of the start decay
+upwards: the outgoing wave is the minimal solution for Im omega > 0).  Below h0 the product
+of ratios is exp of the Euler-Maclaurin sum of the same outgoing log-ratio, whose cost does
+not grow with depth.  In the frame of the front, s = t - tau_h, tau_h = sum_{j<h} 1/c_j, the
+transfer is W_h = U_h e^(-i omega tau_h) = U_1 exp(sum_{j<h} (ln r_j - i omega/c_j)): t and
+tau_h (1e9..1e11 at h = 1e12) are never formed.
+
+Time signal: u_h(tau_h + s) = (1/pi) Re int_0^Omega W_h(xi + i sigma) e^(-i (xi + i sigma) s) dxi,
+the Bromwich line Im omega = sigma > 0 (exact for any sigma > 0: analyticity; u real makes
+W(-conj w) = conj W(w)).  On it the dispersive factor exp(i omega^3 D_h), D_h = sum 1/(24 c^3),
+is a Gaussian in xi of width ~ (3 sigma D_h)^(-1/2): with sigma = SIGMA omega_h,
+omega_h = D_h^(-1/3), a few hundred Clenshaw-Curtis nodes (DLMF 3.5.v) reach roundoff; the
+half rule on every other node is the error estimate.  v, a and da/dt are the same integral
+with (-i omega)^k.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from numba import njit
+
+from numerics.chain import contact_stiffness
+from numerics.lattice_wkb import GradedLattice, GradientTerms, grain_sum, log_ratio
+from numerics.scene import Scene
+from numerics.trajectory import NumericalFailure
+
+H0 = 100_000  # matching depth: tests/test_deep_matching.py (local exponents move < 1e-6)
+ORDER = 3  # gradient order of the outgoing wave below h0 (theory/lattice_wkb.py)
+START_FACTOR = 8  # a depth h < h0 starts its recursion at min(h0, max(8 h, START_MIN))
+START_MIN = 2000
+SIGMA = 1.0  # sigma = SIGMA omega_h: e^(sigma s) at the leading peaks <= e^4
+PROBE = tuple(4.0 * 1.5**j for j in range(12))  # Omega candidates / omega_h, up to 345
+TAIL = 1e-17  # |integrand| at Omega relative to its largest: truncation below roundoff
+NODES = (256, 512, 1024, 2048)  # Clenshaw-Curtis intervals tried in turn
+H_MAX = 2.0**53 / 8  # beyond: h +- 1/2 and n^-3 terms no longer resolved in double (~1e15)
+H_MIN = 2  # grain 1 is the kicked grain itself
+
+
+class TransformFailure(NumericalFailure):
+    """The inverse transform's error estimate exceeds its budget at every resolution."""
+
+
+LOG_EVERY = 32  # ratios multiplied between logarithms (|r|^32 stays far from underflow)
+
+
+@njit(cache=True)
+def _recursion(k, m, v_i, omega, r_start, h):
+    """ln (U_h / e^(i omega sum_{j<h} 1/c_j)) without the front phase, for h <= len(k): the
+    recursion (module doc) started at n_start = len(k); returns sum_{j<h} ln r_j + ln U_1.
+
+    ln of products of LOG_EVERY ratios: the 2 pi i ambiguity of each is harmless (W = exp).
+    """
+    n_start = k.size
+    out = np.empty(omega.size, dtype=np.complex128)
+    for i in range(omega.size):
+        w2m = m * omega[i] * omega[i]
+        r = r_start[i]
+        total = 0j
+        below = 0j
+        prod = 1.0 + 0j
+        count = 0
+        for n in range(n_start, 1, -1):
+            r = k[n - 2] / (k[n - 2] + k[n - 1] - w2m - k[n - 1] * r)  # r_{n-1}
+            prod *= r
+            count += 1
+            if count == LOG_EVERY or n - 1 == h:
+                total += np.log(prod)
+                prod = 1.0 + 0j
+                count = 0
+            if n - 1 == h:
+                below = total
+        total += np.log(prod)
+        u1 = m * v_i / (k[0] * (1.0 - r) - w2m)
+        if h >= n_start:
+            below = 0j
+        out[i] = np.log(u1) + total - below
+    return out
+
+
+@lru_cache(maxsize=8)
+def _cc_rule(intervals: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Clenshaw-Curtis nodes on [0, 1] (intervals + 1), full weights, half-rule weights (on
+    every other node, zero elsewhere): the nested pair of DLMF 3.5.v."""
+
+    def weights(n: int) -> np.ndarray:
+        theta = np.pi * np.arange(n + 1) / n
+        j = np.arange(1, n // 2 + 1)
+        b = np.where(2 * j == n, 1.0, 2.0) / (4.0 * j * j - 1.0)
+        w = (1.0 - np.cos(2.0 * np.outer(theta, j)) @ b) * 2.0 / n
+        w[0] /= 2.0
+        w[-1] /= 2.0
+        return w / 2.0  # [-1, 1] -> [0, 1]
+
+    x = (1.0 - np.cos(np.pi * np.arange(intervals + 1) / intervals)) / 2.0
+    half = np.zeros(intervals + 1)
+    half[::2] = weights(intervals // 2)
+    return x, weights(intervals), half
+
+
+@dataclass(frozen=True)
+class Propagator:
+    """The linearized chain of one p (program units of numerics/scene.py) and its matching."""
+
+    scene: Scene
+    h0: int
+    order: int
+    lattice: GradedLattice
+    terms: GradientTerms = field(repr=False)
+    k: np.ndarray = field(repr=False)  # k_1..k_h0 (numerics/chain.py)
+    c: np.ndarray = field(repr=False)
+
+    @classmethod
+    def of(cls, p: float, v_i: float = 1.0, h0: int = H0, order: int = ORDER,
+           g: float = 1.0) -> Propagator:
+        check_input(p, v_i, g)
+        if not isinstance(h0, int) or h0 < 16:
+            raise ValueError(f"h0 must be an integer >= 16, got {h0!r}")
+        scene = Scene(p=p, v_i=v_i, g=g, N=h0)
+        k = contact_stiffness(scene)
+        K = scene.p * scene.eta ** (1 / p) * (scene.m * g) ** (1 - 1 / p)  # k(n) = K n^a
+        lattice = GradedLattice(K=K, a=1.0 - 1.0 / p, m=scene.m)
+        terms = GradientTerms.of(lattice.a, order)
+        return cls(scene, h0, order, lattice, terms, k, np.sqrt(k / scene.m))
+
+    def dispersion(self, h: float) -> float:
+        """D_h = sum_{j<h} 1/(24 c_j^3): exact sum to h0, Euler-Maclaurin integral below."""
+        m = min(int(h), self.h0)
+        d = float(np.sum(self.c[: m - 1] ** -3.0)) / 24.0
+        if h > self.h0:
+            e = 1.0 - 1.5 * self.lattice.a
+            pre = (self.lattice.m / self.lattice.K) ** 1.5 / 24.0
+            lo, hi = self.h0 - 0.5, h - 0.5
+            d += pre * (math.log(hi / lo) if abs(e) < 1e-12 else (hi**e - lo**e) / e)
+        return d
+
+    def front_time(self, h: float) -> float:
+        """tau_h = sum_{j<h} 1/c_j (informational deep down: never subtracted from)."""
+        m = min(int(h), self.h0)
+        t = float(np.sum(1.0 / self.c[: m - 1]))
+        if h > self.h0:
+            e = 1.0 - 0.5 * self.lattice.a
+            pre = math.sqrt(self.lattice.m / self.lattice.K)
+            t += pre * ((h - 0.5) ** e - (self.h0 - 0.5) ** e) / e
+        return t
+
+    def scale(self, h: float) -> float:
+        """omega_h = min(D_h^(-1/3), 2 c_1): the pulse's frequency, capped at the top's band."""
+        return min(self.dispersion(h) ** (-1.0 / 3.0), 2.0 * float(self.c[0]))
+
+    def log_transfer(self, h: float, omega: np.ndarray) -> np.ndarray:
+        """ln W_h(omega) for complex omega, Im omega > 0 (module doc)."""
+        omega = np.asarray(omega, dtype=complex)
+        h = int(h)
+        if h < H_MIN or h > H_MAX:
+            raise ValueError(f"depth h must be in [{H_MIN}, {H_MAX:.3g}], got {h}")
+        start = self.h0 if h >= self.h0 else min(self.h0, max(START_FACTOR * h, START_MIN))
+        r0 = np.exp(log_ratio(self.lattice, self.terms, float(start), omega))
+        top = _recursion(self.k[:start], self.scene.m, self.scene.v_i, omega, r0,
+                         min(h, start))
+        top = top - 1j * omega * self.front_time(min(h, start))  # |omega tau| <~ 1e4: 1e-12
+        if h <= self.h0:
+            return top
+        return top + grain_sum(self.lattice, self.terms, float(self.h0), float(h), omega)
+
+    def pulse(self, h: float, budget: float = 1e-11) -> Pulse:
+        """The time signal at depth h near its arrival (module doc), resolved to ``budget``."""
+        wh = self.scale(h)
+        sigma = SIGMA * wh
+        probe = wh * np.array(PROBE) + 1j * sigma
+        mag = np.abs(np.exp(self.log_transfer(h, probe))) * (np.abs(probe) / wh) ** 3
+        inside = np.flatnonzero(mag > TAIL * mag.max())
+        if inside[-1] == len(PROBE) - 1:
+            raise TransformFailure(f"h = {h:g}: the integrand does not fall below {TAIL:g} of "
+                                   f"its largest by Omega = {PROBE[-1]:g} omega_h")
+        omega_cut = wh * PROBE[inside[-1] + 1]
+        return Pulse(self, int(h), wh, sigma, omega_cut, budget)
+
+
+@dataclass
+class Pulse:
+    """u, v, a, da/dt of one depth on the Bromwich line, at any s = t - tau_h (module doc)."""
+
+    prop: Propagator
+    h: int
+    omega_h: float
+    sigma: float
+    omega_cut: float
+    budget: float
+    intervals: int = 0
+    nodes: np.ndarray = field(default=None, repr=False)
+    weights: np.ndarray = field(default=None, repr=False)
+    half: np.ndarray = field(default=None, repr=False)
+    transfer: np.ndarray = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        self.resolve(NODES[0])
+
+    def resolve(self, intervals: int) -> None:
+        x, w, half = _cc_rule(intervals)
+        self.intervals = intervals
+        self.nodes = self.omega_cut * x + 1j * self.sigma
+        self.weights, self.half = self.omega_cut * w, self.omega_cut * half
+        self.transfer = np.exp(self.prop.log_transfer(self.h, self.nodes))
+
+    def finer(self) -> bool:
+        """Double the nodes; False when NODES is exhausted."""
+        nxt = [n for n in NODES if n > self.intervals]
+        if not nxt:
+            return False
+        self.resolve(nxt[0])
+        return True
+
+    def series(self, s, k: int = 0, half: bool = False) -> np.ndarray:
+        """d^k u/dt^k at s (k = 0: u, 1: v, 2: a, 3: da/dt), the full or the half rule."""
+        s = np.atleast_1d(np.asarray(s, dtype=float))
+        w = self.half if half else self.weights
+        amp = w * self.transfer * (-1j * self.nodes) ** k
+        return (np.exp(-1j * np.outer(s, self.nodes)) @ amp).real / np.pi
+
+    def scale_of_error(self, s, k: int = 0) -> np.ndarray:
+        """|full - half| at s: the transform's error estimate (an overestimate of the full's)."""
+        return np.abs(self.series(s, k) - self.series(s, k, half=True))
+
+
+def check_input(p, v_i, g=1.0) -> None:
+    """Bad input refused before any work, with one line naming the problem."""
+    for name, val in (("p", p), ("v_i", v_i), ("g", g)):
+        if not isinstance(val, (int, float)) or isinstance(val, bool) or not math.isfinite(val):
+            raise ValueError(f"{name} must be a finite number, got {val!r}")
+    if p < 1:
+        raise ValueError(f"p must be >= 1 for the deep propagator, got p = {p:g} (for p < 1 the "
+                         "linearized chain's stiffness falls with depth)")
+    if not v_i > 0:
+        raise ValueError(f"v_i must be > 0 (an impulse down the chain), got {v_i!r}")
+    if g == 0:
+        raise ValueError("g = 0 has no grading: the impulse is a solitary wave "
+                         "(theory/solitary_wave.py), not a linear pulse for this propagator")
+    if g < 0:
+        raise ValueError(f"g must be > 0, got {g!r}")
