@@ -1,0 +1,54 @@
+"""Speed of the deep depth study (numerics/deep_study.py, to h = 1e12) against today's
+time-domain depth study (verification/depth.study, N = 1e5), side by side in one run (issue 19).
+
+Both at p = 3/2: the deep study in the linear limit (one p, the peaks A_max, v_max, T_max on
+numerics/deep_study.depth_grid, 10 points per decade, h = 10 .. 1e12), the time domain at
+v_i = 1e-3 (its baseline and dt/2 runs, observables, fits).  The time domain runs first, then
+the deep study; the deep study's time is split into its setup (the sympy derivation of
+theory/lattice_wkb.py and its Laurent coefficients, numba's first call) and the peaks (per
+depth: the ratio recursion to h0 for every frequency node, the Euler-Maclaurin sum below,
+the transform and the root finding).
+
+    python benchmarks/deep_speed.py [--N 100000] [--h-max 1e12] [--out FILE.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--N", type=int, default=100_000)
+    ap.add_argument("--h-max", type=float, default=1e12)
+    ap.add_argument("--p", type=float, default=1.5)
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args()
+
+    from numerics.deep_study import deep_series
+    from verification.depth import study
+
+    t0 = time.perf_counter()
+    doc = study(args.p, 1e-3, args.N)
+    t_time = time.perf_counter() - t0
+    print(f"time domain, N = {args.N}: {t_time:.1f} s (its own wall_s {doc['wall_s']:.1f})",
+          flush=True)
+    t0 = time.perf_counter()
+    deep = deep_series(args.p, args.h_max)
+    t_deep = time.perf_counter() - t0
+    per = deep.wall_s["peaks"] / len(deep.h)
+    print(f"deep study, h = 10 .. {args.h_max:g} ({len(deep.h)} depths): {t_deep:.1f} s "
+          f"(setup {deep.wall_s['setup']:.1f} s, peaks {deep.wall_s['peaks']:.1f} s, "
+          f"{per:.2f} s per depth)")
+    print(f"ratio deep / time domain: {t_deep / t_time:.3f} (the issue's bound: 0.25)")
+    if args.out:
+        with open(args.out, "w") as f:
+            json.dump({"p": args.p, "N": args.N, "h_max": args.h_max, "time_domain_s": t_time,
+                       "deep_s": t_deep, "deep_wall": deep.wall_s, "depths": len(deep.h),
+                       "ratio": t_deep / t_time}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
