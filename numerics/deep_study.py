@@ -89,10 +89,13 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     prop = propagator or Propagator.of(p)
     t1 = time.perf_counter()
     peaks = []
-    for i, h in enumerate(grid):
-        peaks.append(leading_peaks(prop.pulse(int(h))))
-        if progress:
-            progress(i + 1, len(grid))
+    decade = np.floor(np.log10(grid) + 1e-9).astype(int)
+    for d in np.unique(decade):  # one node set (one recursion) per decade of depths
+        group = prop.group(grid[decade == d])
+        for i in range(len(group.depths)):
+            peaks.append(leading_peaks(group.pulse(i)))
+            if progress:
+                progress(len(peaks), len(grid))
     t2 = time.perf_counter()
     arr = {name: np.array([getattr(pk, name) for pk in peaks]) for name in OBSERVABLES}
     err = {"A_max": np.array([pk.err_A for pk in peaks]) / np.abs(arr["A_max"]),

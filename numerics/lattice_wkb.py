@@ -29,6 +29,7 @@ import numpy as np
 CIRCLE = 0.7  # radius of the Cauchy circle: well inside the branch points x = +-1
 CIRCLE_POINTS = 128  # aliasing of the coefficients ~ CIRCLE^128 ~ 1e-20 relative
 SERIES_RADIUS = 0.3  # below it the series (truncation (0.3/0.7)^64 = 3e-24); above: direct
+SERIES_TERMS = 48  # Laurent terms of g_j used inside SERIES_RADIUS
 ASIN_TERMS = 40  # |x| < 0.3: the first omitted term of asin(x) - x is < 0.3^83 ~ 1e-43
 GL_PER_DECADE = 16  # Gauss-Legendre nodes per decade of n (summand: powers n^e, |e| <= 2)
 
@@ -96,11 +97,15 @@ class GradientTerms:
         x = np.asarray(x, dtype=complex)
         out = np.empty_like(x)
         small = np.abs(x) < SERIES_RADIUS
-        # g_j has a pole of order j - 1 at x = 0 (L_j ~ n^-j q^(1-j)); below, only roundoff
-        keep = (self.powers >= 1 - j) & (self.powers < CIRCLE_POINTS // 2 - 1)
-        pw, cf = self.powers[keep], self.coef[j - 1][keep]
+        # g_j has a pole of order j - 1 at x = 0 (L_j ~ n^-j q^(1-j)); below, only roundoff.
+        # Horner in x from x^(1-j): SERIES_TERMS terms, (0.3/0.7)^48 ~ 1e-18 left out
+        lo = 1 - j
+        idx = [int(np.flatnonzero(self.powers == lo + i)[0]) for i in range(SERIES_TERMS)]
         xs = x[small]
-        out[small] = (cf[None, :] * xs[:, None] ** pw[None, :]).sum(axis=1) if xs.size else xs
+        acc = np.zeros_like(xs)
+        for i in reversed(idx):
+            acc = acc * xs + self.coef[j - 1][i]
+        out[small] = acc * xs**lo
         if np.any(~small):
             out[~small] = _lambdified()[j - 1](x[~small], self.a)
         return out

@@ -61,36 +61,41 @@ LOG_EVERY = 32  # ratios multiplied between logarithms (|r|^32 stays far from un
 
 
 @njit(cache=True)
-def _recursion(k, m, v_i, omega, r_start, h):
-    """ln (U_h / e^(i omega sum_{j<h} 1/c_j)) without the front phase, for h <= len(k): the
-    recursion (module doc) started at n_start = len(k); returns sum_{j<h} ln r_j + ln U_1.
+def _recursion(k, m, v_i, omega, r_start, depths):
+    """(len(depths), len(omega)): sum_{j<h} ln r_j + ln U_1 for each h of ``depths`` (sorted,
+    each <= n_start = len(k)), the recursion (module doc) started at n_start.
 
     ln of products of LOG_EVERY ratios: the 2 pi i ambiguity of each is harmless (W = exp).
     """
     n_start = k.size
-    out = np.empty(omega.size, dtype=np.complex128)
+    out = np.empty((depths.size, omega.size), dtype=np.complex128)
+    below = np.zeros(depths.size, dtype=np.complex128)
     for i in range(omega.size):
         w2m = m * omega[i] * omega[i]
         r = r_start[i]
         total = 0j
-        below = 0j
         prod = 1.0 + 0j
         count = 0
+        d = depths.size - 1
+        while d >= 0 and depths[d] >= n_start:
+            below[d] = 0j
+            d -= 1
         for n in range(n_start, 1, -1):
             r = k[n - 2] / (k[n - 2] + k[n - 1] - w2m - k[n - 1] * r)  # r_{n-1}
             prod *= r
             count += 1
-            if count == LOG_EVERY or n - 1 == h:
+            hit = d >= 0 and n - 1 == depths[d]
+            if count == LOG_EVERY or hit:
                 total += np.log(prod)
                 prod = 1.0 + 0j
                 count = 0
-            if n - 1 == h:
-                below = total
+            while d >= 0 and n - 1 == depths[d]:
+                below[d] = total
+                d -= 1
         total += np.log(prod)
         u1 = m * v_i / (k[0] * (1.0 - r) - w2m)
-        if h >= n_start:
-            below = 0j
-        out[i] = np.log(u1) + total - below
+        for j in range(depths.size):
+            out[j, i] = np.log(u1) + total - below[j]
     return out
 
 
@@ -164,52 +169,58 @@ class Propagator:
         """omega_h = min(D_h^(-1/3), 2 c_1): the pulse's frequency, capped at the top's band."""
         return min(self.dispersion(h) ** (-1.0 / 3.0), 2.0 * float(self.c[0]))
 
-    def log_transfer(self, h: float, omega: np.ndarray) -> np.ndarray:
-        """ln W_h(omega) for complex omega, Im omega > 0 (module doc)."""
+    def log_transfer(self, depths, omega: np.ndarray) -> np.ndarray:
+        """ln W_h(omega), (len(depths), len(omega)), for complex omega, Im omega > 0 (module
+        doc): one recursion for all depths <= h0, the grain sums below h0 cumulated."""
         omega = np.asarray(omega, dtype=complex)
-        h = int(h)
-        if h < H_MIN or h > H_MAX:
-            raise ValueError(f"depth h must be in [{H_MIN}, {H_MAX:.3g}], got {h}")
-        start = self.h0 if h >= self.h0 else min(self.h0, max(START_FACTOR * h, START_MIN))
+        hs = np.atleast_1d(np.asarray(depths, dtype=np.int64))
+        if hs.min() < H_MIN or hs.max() > H_MAX or np.any(np.diff(hs) <= 0):
+            raise ValueError(f"depths must be increasing integers in [{H_MIN}, {H_MAX:.3g}], "
+                             f"got {hs.min()} .. {hs.max()}")
+        top_h = hs[hs <= self.h0]
+        start = self.h0 if hs.max() >= self.h0 or not top_h.size else min(
+            self.h0, max(START_FACTOR * int(top_h.max()), START_MIN))
         r0 = np.exp(log_ratio(self.lattice, self.terms, float(start), omega))
-        top = _recursion(self.k[:start], self.scene.m, self.scene.v_i, omega, r0,
-                         min(h, start))
-        top = top - 1j * omega * self.front_time(min(h, start))  # |omega tau| <~ 1e4: 1e-12
-        if h <= self.h0:
-            return top
-        return top + grain_sum(self.lattice, self.terms, float(self.h0), float(h), omega)
+        inner = np.minimum(hs, start)
+        unique = np.unique(inner)
+        top = _recursion(self.k[:start], self.scene.m, self.scene.v_i, omega, r0, unique)
+        # the front phase: |omega tau| <~ 1e4, so 1e-12 absolute in ln W
+        tau = np.array([self.front_time(int(h)) for h in unique])
+        top = top - 1j * tau[:, None] * omega[None, :]
+        out = top[np.searchsorted(unique, inner)]
+        prev, acc = float(self.h0), np.zeros_like(omega)
+        for i in np.flatnonzero(hs > self.h0):
+            acc = acc + grain_sum(self.lattice, self.terms, prev, float(hs[i]), omega)
+            prev = float(hs[i])
+            out[i] = out[i] + acc
+        return out
+
+    def group(self, depths, budget: float = 1e-11) -> PulseGroup:
+        """The pulses of several depths on one set of frequency nodes (one recursion)."""
+        return PulseGroup(self, np.atleast_1d(np.asarray(depths, dtype=np.int64)), budget)
 
     def pulse(self, h: float, budget: float = 1e-11) -> Pulse:
-        """The time signal at depth h near its arrival (module doc), resolved to ``budget``."""
-        wh = self.scale(h)
-        sigma = SIGMA * wh
-        probe = wh * np.array(PROBE) + 1j * sigma
-        mag = np.abs(np.exp(self.log_transfer(h, probe))) * (np.abs(probe) / wh) ** 3
-        inside = np.flatnonzero(mag > TAIL * mag.max())
-        if inside[-1] == len(PROBE) - 1:
-            raise TransformFailure(f"h = {h:g}: the integrand does not fall below {TAIL:g} of "
-                                   f"its largest by Omega = {PROBE[-1]:g} omega_h")
-        omega_cut = wh * PROBE[inside[-1] + 1]
-        return Pulse(self, int(h), wh, sigma, omega_cut, budget)
+        """The time signal at depth h near its arrival (module doc)."""
+        return self.group([int(h)], budget).pulse(0)
 
 
-@dataclass
-class Pulse:
-    """u, v, a, da/dt of one depth on the Bromwich line, at any s = t - tau_h (module doc)."""
+class PulseGroup:
+    """Depths that share one Bromwich line and one node set: sigma from the deepest's omega_h
+    (SIGMA omega_h), Omega where every member's integrand has fallen below TAIL."""
 
-    prop: Propagator
-    h: int
-    omega_h: float
-    sigma: float
-    omega_cut: float
-    budget: float
-    intervals: int = 0
-    nodes: np.ndarray = field(default=None, repr=False)
-    weights: np.ndarray = field(default=None, repr=False)
-    half: np.ndarray = field(default=None, repr=False)
-    transfer: np.ndarray = field(default=None, repr=False)
-
-    def __post_init__(self) -> None:
+    def __init__(self, prop: Propagator, depths: np.ndarray, budget: float) -> None:
+        self.prop, self.depths, self.budget = prop, depths, budget
+        self.omega_h = np.array([prop.scale(float(h)) for h in depths])
+        self.sigma = SIGMA * float(self.omega_h.min())
+        ref = float(self.omega_h.max())
+        probe = ref * np.array(PROBE) + 1j * self.sigma
+        lw = prop.log_transfer(depths, probe).real + 3 * np.log(np.abs(probe) / ref)
+        mag = lw - lw.max(axis=1, keepdims=True)
+        last = max(int(np.flatnonzero(row > math.log(TAIL))[-1]) for row in mag)
+        if last == len(PROBE) - 1:
+            raise TransformFailure(f"h = {depths[0]}..{depths[-1]}: the integrand does not fall "
+                                   f"below {TAIL:g} of its largest by {PROBE[-1]:g} omega_h")
+        self.omega_cut = ref * PROBE[last + 1]
         self.resolve(NODES[0])
 
     def resolve(self, intervals: int) -> None:
@@ -217,22 +228,56 @@ class Pulse:
         self.intervals = intervals
         self.nodes = self.omega_cut * x + 1j * self.sigma
         self.weights, self.half = self.omega_cut * w, self.omega_cut * half
-        self.transfer = np.exp(self.prop.log_transfer(self.h, self.nodes))
+        self.transfer = np.exp(self.prop.log_transfer(self.depths, self.nodes))
 
     def finer(self) -> bool:
-        """Double the nodes; False when NODES is exhausted."""
+        """Double the nodes of every member; False when NODES is exhausted."""
         nxt = [n for n in NODES if n > self.intervals]
         if not nxt:
             return False
         self.resolve(nxt[0])
         return True
 
+    def pulse(self, i: int) -> Pulse:
+        return Pulse(self, i)
+
+
+@dataclass
+class Pulse:
+    """u, v, a, da/dt of one depth of a PulseGroup, at any s = t - tau_h (module doc)."""
+
+    group: PulseGroup
+    row: int
+
+    @property
+    def h(self) -> int:
+        return int(self.group.depths[self.row])
+
+    @property
+    def omega_h(self) -> float:
+        return float(self.group.omega_h[self.row])
+
+    @property
+    def intervals(self) -> int:
+        return self.group.intervals
+
+    def finer(self) -> bool:
+        return self.group.finer()
+
     def series(self, s, k: int = 0, half: bool = False) -> np.ndarray:
         """d^k u/dt^k at s (k = 0: u, 1: v, 2: a, 3: da/dt), the full or the half rule."""
+        g = self.group
         s = np.atleast_1d(np.asarray(s, dtype=float))
-        w = self.half if half else self.weights
-        amp = w * self.transfer * (-1j * self.nodes) ** k
-        return (np.exp(-1j * np.outer(s, self.nodes)) @ amp).real / np.pi
+        w = g.half if half else g.weights
+        amp = w * g.transfer[self.row] * (-1j * g.nodes) ** k
+        return (np.exp(-1j * np.outer(s, g.nodes)) @ amp).real / np.pi
+
+    def series_pair(self, s, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """(d^k u/dt^k, d^(k+1) u/dt^(k+1)) at s with one matrix of exponentials."""
+        g = self.group
+        e = np.exp(-1j * np.outer(np.atleast_1d(np.asarray(s, dtype=float)), g.nodes))
+        amp = g.weights * g.transfer[self.row] * (-1j * g.nodes) ** k
+        return (e @ amp).real / np.pi, (e @ (amp * (-1j * g.nodes))).real / np.pi
 
     def scale_of_error(self, s, k: int = 0) -> np.ndarray:
         """|full - half| at s: the transform's error estimate (an overestimate of the full's)."""

@@ -29,7 +29,7 @@ from numerics.propagator import Pulse, TransformFailure
 ARRIVAL_FRACTION = 0.01  # as verification/observables.py
 RISE_FRACTION = 0.01  # T_max's "rise_1pct" reading
 WINDOW_LO, WINDOW_HI = -10.0, 12.0  # x 1/omega_h: the Airy precursor is < 1e-5 of the peak
-GRID = 768  # window samples that bracket the roots (the leading lobe spans ~80 of them)
+GRID = 320  # window samples that bracket the roots (the leading lobe spans ~35 of them)
 BUDGET = 1e-9  # relative error of A_max, v_max
 T_BUDGET = 1e3  # T_max to 1e3 x BUDGET of itself: a time, read in the time domain to a sample
 
@@ -56,7 +56,7 @@ class LeadingPeaks:
 
 def _first_max(pulse: Pulse, s: np.ndarray, k: int) -> float:
     """s of the first maximum of d^k u/dt^k after it exceeds ARRIVAL_FRACTION of its largest."""
-    x, dx = pulse.series(s, k), pulse.series(s, k + 1)
+    x, dx = pulse.series_pair(s, k)
     top = float(np.max(x))
     if not top > 0:
         raise TransformFailure(f"h = {pulse.h}: no positive signal in the window")

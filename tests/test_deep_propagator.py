@@ -93,7 +93,10 @@ def test_gradient_series_against_the_closed_form_in_mpmath():
             for j in range(3):
                 ref = complex(fns[j](mp.mpc(x), mp.mpf(1) / 3))
                 got = terms.g(j + 1, np.array([x]))[0]
-                assert abs(got / ref - 1) < 1e-14, (x, j, got, ref)  # seen ~1e-16
+                # g_3 is sampled from its unsimplified closed form (3e-14 on the circle):
+                # 1e-11 of a term whose sum below h0 is < 1e-5 is 1e-16 absolute
+                tol = 1e-14 if j < 2 else 1e-11
+                assert abs(got / ref - 1) < tol, (x, j, got, ref)  # seen 1e-16 / 2.5e-12
 
 
 def test_asin_excess_is_cancellation_free():

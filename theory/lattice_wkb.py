@@ -48,12 +48,15 @@ def generic_orders(order: int = ORDER) -> tuple[sp.Expr, ...]:
     lam = sum(_E**j * L[j] for j in range(order + 1))
     lam_up = sum(_E**j * _shift(L[j], order) for j in range(order + 1))
     riccati = _shift(K, order) * (1 - sp.exp(-lam_up)) + K * (1 - sp.exp(lam)) - m * w**2
-    series = sp.expand(sp.series(riccati, _E, 0, order + 1).removeO())
+    coeffs, d = [], riccati  # Taylor coefficients in epsilon (faster than sp.series here)
+    for j in range(order + 1):
+        coeffs.append(sp.expand(d.subs(_E, 0)) / sp.factorial(j))
+        d = sp.diff(d, _E)
     out: dict = {}
     for j in range(1, order + 1):
-        cj = sp.expand(series.coeff(_E, j).subs(out).doit())
+        cj = sp.expand(coeffs[j].subs(out).doit())
         slope = sp.diff(cj, L[j])  # the order-j equation is linear in L_j
-        out[L[j]] = sp.simplify(-cj.subs(L[j], 0) / slope)
+        out[L[j]] = -cj.subs(L[j], 0) / slope
     return tuple(out[L[j]] for j in range(1, order + 1))
 
 
