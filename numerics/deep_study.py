@@ -76,7 +76,7 @@ class DeepSeries:
         """{"p", "peaks": {observable: [{h, value, err}]}, "wall_s"}, JSON-able."""
         return {"p": self.p, "wall_s": self.wall_s, "peaks": {
             name: [{"h": int(h), "value": float(x), "err": float(e)}
-                   for h, x, e in zip(self.h, getattr(self, name), self.err[name])]
+                   for h, x, e in zip(self.h, getattr(self, name), self.err[name], strict=True)]
             for name in OBSERVABLES}}
 
 

@@ -9,7 +9,8 @@ impulse v_i on the free top grain 1 at t = 0 gives
 k_0 = 0, k_n the stiffness of contact n below grain n (numerics/chain.py).  Grains 1..h0:
 the exact backward recursion for the ratios r_n = U_{n+1}/U_n,
 
-    r_{n-1} = k_{n-1} / (k_{n-1} + k_n - m omega^2 - k_n r_n),  U_1 = m v_i/(k_1 (1 - r_1) - m omega^2),
+    r_{n-1} = k_{n-1} / (k_{n-1} + k_n - m omega^2 - k_n r_n),
+    U_1 = m v_i / (k_1 (1 - r_1) - m omega^2),
 
 started at h0 from the outgoing wave of numerics/lattice_wkb.py (errors of the start decay
 upwards: the outgoing wave is the minimal solution for Im omega > 0).  Below h0 the product

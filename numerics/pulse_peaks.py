@@ -18,7 +18,6 @@ TransformFailure with its reason, never a number.
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -30,8 +29,8 @@ ARRIVAL_FRACTION = 0.01  # as verification/observables.py
 RISE_FRACTION = 0.01  # T_max's "rise_1pct" reading
 WINDOW_LO, WINDOW_HI = -10.0, 12.0  # x 1/omega_h: the Airy precursor is < 1e-5 of the peak
 GRID = 320  # window samples that bracket the roots (the leading lobe spans ~35 of them)
-BUDGET = 1e-9  # relative error of A_max, v_max
-T_BUDGET = 1e3  # T_max to 1e3 x BUDGET of itself: a time, read in the time domain to a sample
+BUDGET = 1e-8  # relative error of A_max, v_max: local exponents to ~4e-8 (Delta ln h = 0.46)
+T_BUDGET = 1e2  # T_max to 1e-6 of itself: a time, read in the time domain to a sample
 
 
 @dataclass(frozen=True)
@@ -84,7 +83,8 @@ def _rise(pulse: Pulse, s: np.ndarray, s_peak: float, level: float) -> float:
     def f(t: float) -> float:
         return float(pulse.series(t, 0)[0]) - level
 
-    return brentq(f, grid[i - 1], min(grid[i], s_peak), xtol=1e-14 * abs(grid[i] - grid[i - 1]), rtol=1e-15)
+    return brentq(f, grid[i - 1], min(grid[i], s_peak), xtol=1e-14 * abs(grid[i] - grid[i - 1]),
+                  rtol=1e-15)
 
 
 def _read(pulse: Pulse) -> LeadingPeaks:

@@ -93,6 +93,6 @@ def test_deep_series_small_study():
     assert np.all(np.diff(s.A_max) < 0) and np.all(np.diff(s.v_max) < 0)
     assert np.all(np.diff(s.T_max) > 0)
     for name in ("A_max", "v_max"):
-        assert np.all(s.err[name] < 1e-9)  # the peaks' budget
+        assert np.all(s.err[name] < 1e-8)  # the peaks' budget
     doc = s.to_dict()
     assert set(doc["peaks"]) == {"A_max", "v_max", "T_max"}
