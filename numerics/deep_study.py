@@ -194,3 +194,30 @@ def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False) -> Correc
         trend = bool((x - ks[-1]) * np.sign(dk[-1]) >= -err)
     return CorrectionFit(x, err, w, w_err, stat, shifts, int(len(hs)),
                          (float(hs[0]), float(hs[-1])), trend, log_x)
+
+
+def matching_shift(p: float, h0s=(25_000, 50_000, 100_000), depths=(10**10, 10**11, 10**12),
+                   order: int | None = None) -> dict:
+    """The matching-depth study: peaks and running exponents at ``depths`` (and 10^0.1 x each)
+    for each h0 against the largest h0; {h0: {"A_max", "v_max", "k_A", "k_v"}: max shift}."""
+    from numerics.propagator import ORDER
+
+    grid = sorted({int(h) for d in depths for h in (d, round(d * 10**0.1))})
+    out, ref = {}, None
+    for h0 in sorted(h0s, reverse=True):
+        prop = Propagator.of(p, h0=int(h0), order=ORDER if order is None else order)
+        group = prop.group(grid)
+        pk = [leading_peaks(group.pulse(i)) for i in range(len(grid))]
+        A = np.array([x.A_max for x in pk])
+        V = np.array([x.v_max for x in pk])
+        lh = np.log(np.array(grid, dtype=float))
+        span = np.diff(lh)[::2]  # the pairs (d, 10^0.1 d)
+        kA, kV = np.diff(np.log(A))[::2] / span, np.diff(np.log(V))[::2] / span
+        if ref is None:
+            ref = (A, V, kA, kV)
+            continue
+        out[int(h0)] = {"A_max": float(np.max(np.abs(A / ref[0] - 1))),
+                        "v_max": float(np.max(np.abs(V / ref[1] - 1))),
+                        "k_A": float(np.max(np.abs(kA - ref[2]))),
+                        "k_v": float(np.max(np.abs(kV - ref[3])))}
+    return out

@@ -96,3 +96,14 @@ def test_deep_series_small_study():
         assert np.all(s.err[name] < 1e-8)  # the peaks' budget
     doc = s.to_dict()
     assert set(doc["peaks"]) == {"A_max", "v_max", "T_max"}
+
+
+def test_matching_study_reports_small_shifts():
+    from numerics.deep_study import matching_shift
+
+    out = matching_shift(1.5, h0s=(25_000, 100_000), depths=(10**11,))
+    # third-order outgoing wave: h0 x 1/4 moves the peaks at 1e11 by ~6e-8 (measured), the
+    # running exponent by ~3e-8; first order would move them by ~1e-3 (the issue's warning)
+    assert out[25_000]["A_max"] < 3e-7 and out[25_000]["k_A"] < 3e-7
+    first = matching_shift(1.5, h0s=(25_000, 100_000), depths=(10**11,), order=1)
+    assert first[25_000]["A_max"] > 1e-4  # the test can fail: the first order visibly drifts
