@@ -86,7 +86,7 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     check_input(p, 1.0)
     grid = depth_grid(h_max, per_decade)
     t0 = time.perf_counter()
-    prop = propagator or Propagator.of(p)
+    prop = propagator or Propagator.of(p, h0=None, h_max=float(grid[-1]))
     t1 = time.perf_counter()
     peaks = []
     decade = np.floor(np.log10(grid) + 1e-9).astype(int)

@@ -28,9 +28,9 @@ import numpy as np
 
 CIRCLE = 0.7  # radius of the Cauchy circle: well inside the branch points x = +-1
 CIRCLE_POINTS = 128  # aliasing of the coefficients ~ CIRCLE^128 ~ 1e-20 relative
-SERIES_RADIUS = 0.3  # below it the series (truncation (0.3/0.7)^64 = 3e-24); above: direct
-SERIES_TERMS = 48  # Laurent terms of g_j used inside SERIES_RADIUS
-ASIN_TERMS = 40  # |x| < 0.3: the first omitted term of asin(x) - x is < 0.3^83 ~ 1e-43
+SERIES_RADIUS = 0.55  # below it the series: terms c_k x^k, |c_k| <= 1 (branch points +-1)
+SERIES_TERMS = 62  # Laurent terms of g_j used inside SERIES_RADIUS: 0.55^62 ~ 1e-16
+ASIN_TERMS = 40  # |x| < 0.55: the first omitted term of asin(x) - x is < 0.55^83 ~ 3e-22
 GL_PER_DECADE = 16  # Gauss-Legendre nodes per decade of n (summand: powers n^e, |e| <= 2)
 
 
@@ -38,9 +38,10 @@ GL_PER_DECADE = 16  # Gauss-Legendre nodes per decade of n (summand: powers n^e,
 def _lambdified():
     import sympy as sp
 
-    from theory.lattice_wkb import XS, A, power_law_orders
+    from theory.lattice_wkb import XS, A, stored_orders
 
-    return tuple(sp.lambdify((XS, A), g, "numpy") for g in power_law_orders())
+    # the derivation's stored result (theory/lattice_wkb.write_stored); cse: 10x faster
+    return tuple(sp.lambdify((XS, A), g, "numpy", cse=True) for g in stored_orders())
 
 
 @lru_cache(maxsize=1)
@@ -98,7 +99,7 @@ class GradientTerms:
         out = np.empty_like(x)
         small = np.abs(x) < SERIES_RADIUS
         # g_j has a pole of order j - 1 at x = 0 (L_j ~ n^-j q^(1-j)); below, only roundoff.
-        # Horner in x from x^(1-j): SERIES_TERMS terms, (0.3/0.7)^48 ~ 1e-18 left out
+        # Horner in x from x^(1-j), SERIES_TERMS terms (tests: 1e-14 of the closed form at 0.55)
         lo = 1 - j
         idx = [int(np.flatnonzero(self.powers == lo + i)[0]) for i in range(SERIES_TERMS)]
         xs = x[small]

@@ -42,7 +42,10 @@ from numerics.lattice_wkb import GradedLattice, GradientTerms, grain_sum, log_ra
 from numerics.scene import Scene
 from numerics.trajectory import NumericalFailure
 
-H0 = 100_000  # matching depth: tests/test_deep_matching.py (local exponents move < 1e-6)
+H0 = 100_000  # default matching depth (p = 1.5: moving it x 1/2 moves exponents at 1e12 by 5e-9)
+H0_LADDER = (12_500, 25_000, 50_000, 100_000, 200_000)  # matching_depth's choices
+Z_MATCH = 120.0  # omega_h(h_max) h0 / c(h0) >= 120: the neglected L4 sum ~ z^-3 ~ 6e-7 of a
+# 1e-1 correction; measured: peaks at 1e12 move by <= 3e-8 (p = 1.25, 1.5: deep_study.matching_shift)
 ORDER = 3  # gradient order of the outgoing wave below h0 (theory/lattice_wkb.py)
 START_FACTOR = 8  # a depth h < h0 starts its recursion at min(h0, max(8 h, START_MIN))
 START_MIN = 2000
@@ -133,9 +136,12 @@ class Propagator:
     c: np.ndarray = field(repr=False)
 
     @classmethod
-    def of(cls, p: float, v_i: float = 1.0, h0: int = H0, order: int = ORDER,
-           g: float = 1.0) -> Propagator:
+    def of(cls, p: float, v_i: float = 1.0, h0: int | None = H0, order: int = ORDER,
+           g: float = 1.0, h_max: float | None = None) -> Propagator:
+        """``h0=None``: the matching depth for ``h_max`` (matching_depth)."""
         check_input(p, v_i, g)
+        if h0 is None:
+            h0 = matching_depth(p, h_max or 1e12, g)
         if not isinstance(h0, int) or h0 < 16:
             raise ValueError(f"h0 must be an integer >= 16, got {h0!r}")
         scene = Scene(p=p, v_i=v_i, g=g, N=h0)
@@ -165,6 +171,13 @@ class Propagator:
             pre = math.sqrt(self.lattice.m / self.lattice.K)
             t += pre * ((h - 0.5) ** e - (self.h0 - 0.5) ** e) / e
         return t
+
+    def scale_analytic(self, h: float) -> float:
+        """omega_h from D_h as the integral of 1/(24 c^3) from 1/2 (any h: for matching_depth)."""
+        e = 1.0 - 1.5 * self.lattice.a
+        pre = (self.lattice.m / self.lattice.K) ** 1.5 / 24.0
+        d = pre * (math.log(2 * h) if abs(e) < 1e-12 else ((h - 0.5) ** e - 0.5**e) / e)
+        return min(d ** (-1.0 / 3.0), 2.0 * float(self.c[0]))
 
     def scale(self, h: float) -> float:
         """omega_h = min(D_h^(-1/3), 2 c_1): the pulse's frequency, capped at the top's band."""
@@ -283,6 +296,19 @@ class Pulse:
     def scale_of_error(self, s, k: int = 0) -> np.ndarray:
         """|full - half| at s: the transform's error estimate (an overestimate of the full's)."""
         return np.abs(self.series(s, k) - self.series(s, k, half=True))
+
+
+def matching_depth(p: float, h_max: float, g: float = 1.0) -> int:
+    """The smallest h0 of H0_LADDER with omega_h(h_max) h0 / c(h0) >= Z_MATCH (the pulse's
+    deepest frequency resolves the grading at h0 to the third order's accuracy)."""
+    lat = Propagator.of(p, h0=16, g=g)
+    if lat.lattice.a == 0:  # p = 1: the uniform lattice, the outgoing wave is exact
+        return H0_LADDER[0]
+    for h0 in H0_LADDER:
+        z = lat.scale_analytic(h_max) * h0 / float(lat.lattice.c(h0))
+        if z >= Z_MATCH:
+            return h0
+    return H0_LADDER[-1]
 
 
 def check_input(p, v_i, g=1.0) -> None:

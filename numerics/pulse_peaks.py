@@ -28,7 +28,7 @@ from numerics.propagator import Pulse, TransformFailure
 ARRIVAL_FRACTION = 0.01  # as verification/observables.py
 RISE_FRACTION = 0.01  # T_max's "rise_1pct" reading
 WINDOW_LO, WINDOW_HI = -10.0, 12.0  # x 1/omega_h: the Airy precursor is < 1e-5 of the peak
-GRID = 320  # window samples that bracket the roots (the leading lobe spans ~35 of them)
+GRID = 160  # window samples that bracket the roots (the leading lobe spans ~20 of them)
 BUDGET = 1e-8  # relative error of A_max, v_max: local exponents to ~4e-8 (Delta ln h = 0.46)
 T_BUDGET = 1e2  # T_max to 1e-6 of itself: a time, read in the time domain to a sample
 

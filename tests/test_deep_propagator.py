@@ -99,6 +99,13 @@ def test_gradient_series_against_the_closed_form_in_mpmath():
                 assert abs(got / ref - 1) < tol, (x, j, got, ref)  # seen 1e-16 / 2.5e-12
 
 
+def test_stored_orders_are_the_derivation():
+    from theory.lattice_wkb_orders import ORDERS
+
+    # regenerate with `python -m theory.lattice_wkb` when theory/lattice_wkb.py changes
+    assert tuple(sp.srepr(g) for g in power_law_orders()) == ORDERS
+
+
 def test_asin_excess_is_cancellation_free():
     x = np.array([1e-8 + 1e-9j, 1e-3j + 1e-3, 0.29 + 0.01j, 0.5 + 0.2j])
     with mp.workdps(50):

@@ -90,3 +90,34 @@ def derivation() -> Derivation:
         d.add("asymptotic expansion", ["eq3"], g, f"n^{j} L{j} for k = K n^a (Taylor shifts)")
     d.orders = gs
     return d
+
+
+STORED = "lattice_wkb_orders.py"  # power_law_orders() as srepr, written by ``write_stored``
+
+
+def write_stored() -> str:
+    """Write power_law_orders() to theory/lattice_wkb_orders.py (``python -m
+    theory.lattice_wkb``); tests/test_deep_propagator.py checks it against the derivation."""
+    import pathlib
+
+    body = ",\n".join(f"    {sp.srepr(g)!r}" for g in power_law_orders())
+    text = ('"""Stored result of theory/lattice_wkb.power_law_orders() (srepr): loading it costs\n'
+            '0.1 s against the derivation\'s 5 s.  Made by `python -m theory.lattice_wkb`;\n'
+            'tests/test_deep_propagator.py holds it equal to the derivation."""\n\n'
+            f"ORDERS = (\n{body},\n)\n")
+    path = pathlib.Path(__file__).with_name(STORED)
+    path.write_text(text)
+    return str(path)
+
+
+@lru_cache(maxsize=1)
+def stored_orders() -> tuple[sp.Expr, ...]:
+    """(g_1, g_2, g_3) from the stored file (the derivation's result, see write_stored)."""
+    from theory.lattice_wkb_orders import ORDERS
+
+    names = {name: getattr(sp, name) for name in dir(sp) if not name.startswith("_")}
+    return tuple(eval(s, names) for s in ORDERS)  # noqa: S307 - our own srepr, not input
+
+
+if __name__ == "__main__":
+    print(write_stored())
