@@ -45,7 +45,7 @@ from numerics.trajectory import NumericalFailure
 H0 = 100_000  # default matching depth (p = 1.5: moving it x 1/2 moves exponents at 1e12 by 5e-9)
 H0_LADDER = (12_500, 25_000, 50_000, 100_000, 200_000)  # matching_depth's choices
 Z_MATCH = 120.0  # omega_h(h_max) h0 / c(h0) >= 120: the neglected L4 sum ~ z^-3 ~ 6e-7 of a
-# 1e-1 correction; measured: peaks at 1e12 move by <= 3e-8 (p = 1.25, 1.5: deep_study.matching_shift)
+# 1e-1 correction; measured: peaks at 1e12 move by <= 4e-8 (p = 1.25 .. 2: matching_shift)
 ORDER = 3  # gradient order of the outgoing wave below h0 (theory/lattice_wkb.py)
 START_FACTOR = 8  # a depth h < h0 starts its recursion at min(h0, max(8 h, START_MIN))
 START_MIN = 2000

@@ -101,7 +101,8 @@ def write_stored() -> str:
     import pathlib
 
     body = ",\n".join(f"    {sp.srepr(g)!r}" for g in power_law_orders())
-    text = ('"""Stored result of theory/lattice_wkb.power_law_orders() (srepr): loading it costs\n'
+    text = ('# ruff: noqa: E501 - generated: one srepr per line\n'
+            '"""Stored result of theory/lattice_wkb.power_law_orders() (srepr): loading it costs\n'
             '0.1 s against the derivation\'s 5 s.  Made by `python -m theory.lattice_wkb`;\n'
             'tests/test_deep_propagator.py holds it equal to the derivation."""\n\n'
             f"ORDERS = (\n{body},\n)\n")

@@ -1,3 +1,4 @@
+# ruff: noqa: E501 - generated: one srepr per line
 """Stored result of theory/lattice_wkb.power_law_orders() (srepr): loading it costs
 0.1 s against the derivation's 5 s.  Made by `python -m theory.lattice_wkb`;
 tests/test_deep_propagator.py holds it equal to the derivation."""
