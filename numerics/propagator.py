@@ -44,8 +44,8 @@ from numerics.trajectory import NumericalFailure
 
 H0 = 100_000  # default matching depth (p = 1.5: moving it x 1/2 moves exponents at 1e12 by 5e-9)
 H0_LADDER = (12_500, 25_000, 50_000, 100_000, 200_000)  # matching_depth's choices
-Z_MATCH = 120.0  # omega_h(h_max) h0 / c(h0) >= 120: the neglected L4 sum ~ z^-3 ~ 6e-7 of a
-# 1e-1 correction; measured: peaks at 1e12 move by <= 4e-8 (p = 1.25 .. 2: matching_shift)
+Z_MATCH = 100.0  # omega_h(h_max) h0 / c(h0) >= 100: the neglected L4 sum ~ z^-3 ~ 1e-6 of a
+# 1e-1 correction; measured: peaks at 1e12 move by <= 1e-7 (p = 1.25 .. 2: matching_shift)
 ORDER = 3  # gradient order of the outgoing wave below h0 (theory/lattice_wkb.py)
 START_FACTOR = 8  # a depth h < h0 starts its recursion at min(h0, max(8 h, START_MIN))
 START_MIN = 2000
@@ -286,12 +286,22 @@ class Pulse:
         amp = w * g.transfer[self.row] * (-1j * g.nodes) ** k
         return (np.exp(-1j * np.outer(s, g.nodes)) @ amp).real / np.pi
 
-    def series_pair(self, s, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """(d^k u/dt^k, d^(k+1) u/dt^(k+1)) at s with one matrix of exponentials."""
+    def grid_series(self, s: np.ndarray, count: int) -> list[np.ndarray]:
+        """[u, v, a, ...][:count] on a uniform grid s: the exponentials e^(-i omega s_j) as
+        powers of e^(-i omega ds) (cumulative products: relative roundoff ~ j eps)."""
         g = self.group
-        e = np.exp(-1j * np.outer(np.atleast_1d(np.asarray(s, dtype=float)), g.nodes))
-        amp = g.weights * g.transfer[self.row] * (-1j * g.nodes) ** k
-        return (e @ amp).real / np.pi, (e @ (amp * (-1j * g.nodes))).real / np.pi
+        s = np.asarray(s, dtype=float)
+        step = np.exp(-1j * (s[1] - s[0]) * g.nodes)
+        e = np.empty((s.size, g.nodes.size), dtype=complex)
+        e[0] = np.exp(-1j * s[0] * g.nodes)
+        e[1:] = step
+        e = np.cumprod(e, axis=0)
+        amp = g.weights * g.transfer[self.row]
+        out = []
+        for _ in range(count):
+            out.append((e @ amp).real / np.pi)
+            amp = amp * (-1j * g.nodes)
+        return out
 
     def scale_of_error(self, s, k: int = 0) -> np.ndarray:
         """|full - half| at s: the transform's error estimate (an overestimate of the full's)."""

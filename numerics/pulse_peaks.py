@@ -53,9 +53,9 @@ class LeadingPeaks:
         return asdict(self)
 
 
-def _first_max(pulse: Pulse, s: np.ndarray, k: int) -> float:
-    """s of the first maximum of d^k u/dt^k after it exceeds ARRIVAL_FRACTION of its largest."""
-    x, dx = pulse.series_pair(s, k)
+def _first_max(pulse: Pulse, s: np.ndarray, k: int, x: np.ndarray, dx: np.ndarray) -> float:
+    """s of the first maximum of x = d^k u/dt^k (dx its derivative, on the grid s) after it
+    exceeds ARRIVAL_FRACTION of its largest."""
     top = float(np.max(x))
     if not top > 0:
         raise TransformFailure(f"h = {pulse.h}: no positive signal in the window")
@@ -71,10 +71,10 @@ def _first_max(pulse: Pulse, s: np.ndarray, k: int) -> float:
     return brentq(deriv, s[i], s[i + 1], xtol=1e-14 * abs(s[i + 1] - s[i]), rtol=1e-15)
 
 
-def _rise(pulse: Pulse, s: np.ndarray, s_peak: float, level: float) -> float:
+def _rise(pulse: Pulse, s: np.ndarray, u_grid: np.ndarray, s_peak: float, level: float) -> float:
     """The first s at which u reaches ``level`` (before the peak)."""
-    grid = s[s <= s_peak]
-    u = pulse.series(grid, 0)
+    keep = s <= s_peak
+    grid, u = s[keep], u_grid[keep]
     above = np.flatnonzero(u >= level)
     i = int(above[0]) if len(above) else len(grid) - 1
     if i == 0:
@@ -89,9 +89,10 @@ def _rise(pulse: Pulse, s: np.ndarray, s_peak: float, level: float) -> float:
 
 def _read(pulse: Pulse) -> LeadingPeaks:
     s = np.linspace(WINDOW_LO, WINDOW_HI, GRID) / pulse.omega_h
-    su, sv = _first_max(pulse, s, 0), _first_max(pulse, s, 1)
+    u, v, a = pulse.grid_series(s, 3)
+    su, sv = _first_max(pulse, s, 0, u, v), _first_max(pulse, s, 1, v, a)
     A, V = float(pulse.series(su, 0)[0]), float(pulse.series(sv, 1)[0])
-    s_rise = _rise(pulse, s, su, RISE_FRACTION * A)
+    s_rise = _rise(pulse, s, u, su, RISE_FRACTION * A)
     err_A = float(pulse.scale_of_error(su, 0)[0])
     err_v = float(pulse.scale_of_error(sv, 1)[0])
     # crossing time error: value error over the slope there
