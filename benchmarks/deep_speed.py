@@ -9,7 +9,10 @@ theory/lattice_wkb.py and its Laurent coefficients, numba's first call) and the 
 depth: the ratio recursion to h0 for every frequency node, the Euler-Maclaurin sum below,
 the transform and the root finding).
 
-    python benchmarks/deep_speed.py [--N 100000] [--h-max 1e12] [--out FILE.json]
+Runs are interleaved (time domain, deep, time domain, ...) and the best of ``--repeats`` of
+each is kept: the machine is shared and noisy.
+
+    python benchmarks/deep_speed.py [--N 100000] [--h-max 1e12] [--repeats 3] [--out FILE.json]
 """
 
 from __future__ import annotations
@@ -24,20 +27,26 @@ def main() -> None:
     ap.add_argument("--N", type=int, default=100_000)
     ap.add_argument("--h-max", type=float, default=1e12)
     ap.add_argument("--p", type=float, default=1.5)
+    ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
 
     from numerics.deep_study import deep_series
     from verification.depth import study
 
-    t0 = time.perf_counter()
-    doc = study(args.p, 1e-3, args.N)
-    t_time = time.perf_counter() - t0
-    print(f"time domain, N = {args.N}: {t_time:.1f} s (its own wall_s {doc['wall_s']:.1f})",
-          flush=True)
-    t0 = time.perf_counter()
-    deep = deep_series(args.p, args.h_max)
-    t_deep = time.perf_counter() - t0
+    times, deeps = [], []
+    for _ in range(args.repeats):
+        t0 = time.perf_counter()
+        study(args.p, 1e-3, args.N)
+        times.append(time.perf_counter() - t0)
+        print(f"time domain, N = {args.N}: {times[-1]:.1f} s", flush=True)
+        t0 = time.perf_counter()
+        deep = deep_series(args.p, args.h_max)
+        deeps.append((time.perf_counter() - t0, deep.wall_s))
+        print(f"deep study to {args.h_max:g}: {deeps[-1][0]:.1f} s", flush=True)
+    t_time = min(times)
+    t_deep, wall = min(deeps, key=lambda x: x[0])
+    deep.wall_s.update(wall)
     per = deep.wall_s["peaks"] / len(deep.h)
     print(f"deep study, h = 10 .. {args.h_max:g} ({len(deep.h)} depths): {t_deep:.1f} s "
           f"(setup {deep.wall_s['setup']:.1f} s, peaks {deep.wall_s['peaks']:.1f} s, "
