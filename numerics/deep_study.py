@@ -167,8 +167,10 @@ def free_w_fit(h, k, terms: int = 1) -> tuple[float, float, float, float]:
     return float(coef[0]), math.sqrt(max(cov[0, 0], 0.0)), w, w_err
 
 
-def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False) -> CorrectionFit:
-    """X_inf and a free w from running exponents (h, k) over ``h_range`` (module doc)."""
+def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False,
+                   floor: float = 0.0) -> CorrectionFit:
+    """X_inf and a free w from running exponents (h, k) over ``h_range`` (module doc);
+    ``floor``: the propagator's own error in the running exponents, added in quadrature."""
     h, k = np.asarray(h, dtype=float), np.asarray(k, dtype=float)
     sel = (h >= h_range[0]) & (h <= h_range[1])
     if np.count_nonzero(sel) < 8:
@@ -187,6 +189,7 @@ def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False) -> Correc
         A = np.column_stack([np.ones_like(hs), 1.0 / np.log(hs)])
         log_x = float(np.linalg.lstsq(A, ks, rcond=None)[0][0])
         shifts["logarithmic"] = abs(log_x - x)
+    shifts["propagator"] = floor
     err = math.sqrt(stat**2 + sum(v * v for v in shifts.values()))
     dk = np.diff(ks)
     trend = None
@@ -194,6 +197,27 @@ def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False) -> Correc
         trend = bool((x - ks[-1]) * np.sign(dk[-1]) >= -err)
     return CorrectionFit(x, err, w, w_err, stat, shifts, int(len(hs)),
                          (float(hs[0]), float(hs[-1])), trend, log_x)
+
+
+EXPONENT_FLOOR = 5e-8  # the propagator's error in a running exponent at 1e12: matching_shift
+# (<= 3e-8 at p = 1.25 .. 2 with matching_depth's h0) plus the peaks' budget over the spacing
+
+
+def analyse(series: DeepSeries, h_range=FIT_RANGE) -> dict:
+    """{observable: {"local": [{h, exponent, err}], "asymptotic": CorrectionFit dict}}: the
+    running exponents and X_inf with a free w (logarithmic variant at p = 3), JSON-able."""
+    out = {}
+    for name in OBSERVABLES:
+        h, k, e = running_exponents(series.h, getattr(series, name), series.err[name])
+        local = [{"h": float(a), "exponent": float(b), "err": float(math.hypot(c, EXPONENT_FLOOR))}
+                 for a, b, c in zip(h, k, e, strict=True)]
+        try:
+            fit = correction_fit(h, k, h_range, logarithmic=series.p == 3.0,
+                                 floor=EXPONENT_FLOOR).to_dict()
+        except ValueError as exc:  # too few points in the range: its reason, never a number
+            fit = {"x_inf": math.nan, "err": math.nan, "reason": str(exc)}
+        out[name] = {"local": local, "asymptotic": fit}
+    return out
 
 
 def matching_shift(p: float, h0s=(25_000, 50_000, 100_000), depths=(10**10, 10**11, 10**12),

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from numerics.deep_study import (
     FIT_RANGE,
+    analyse,
     check_h_max,
     correction_fit,
     deep_series,
@@ -96,6 +97,17 @@ def test_deep_series_small_study():
         assert np.all(s.err[name] < 1e-8)  # the peaks' budget
     doc = s.to_dict()
     assert set(doc["peaks"]) == {"A_max", "v_max", "T_max"}
+
+
+def test_analyse_document():
+    s = deep_series(2.0, 1e4, per_decade=10)
+    doc = analyse(s, h_range=(100, 1e4))
+    assert set(doc) == {"A_max", "v_max", "T_max"}
+    fit = doc["v_max"]["asymptotic"]
+    assert fit["err"] > 0 and fit["shifts"]["propagator"] > 0
+    assert all(r["err"] > 0 for r in doc["A_max"]["local"])
+    short = analyse(deep_series(2.0, 1e3, per_decade=3))  # no point in 1e6..1e12: a reason
+    assert "reason" in short["A_max"]["asymptotic"]
 
 
 def test_matching_study_reports_small_shifts():
