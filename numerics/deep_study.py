@@ -26,6 +26,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from numerics.propagator import H_MAX, Propagator, check_input
+from numerics.pulse_lobe import leading_lobe
 from numerics.pulse_peaks import LeadingPeaks, leading_peaks
 
 H_MIN = 10.0  # past the top's transient, as verification/depth.py
@@ -34,7 +35,7 @@ H_MAX_MIN = 1e3  # a study needs two decades above H_MIN for running exponents
 FIT_RANGE = (1e6, 1e12)  # the deepest decades: the correction fit
 DEEPER = 100.0  # variant (a): the fit started two decades deeper
 W_BOUNDS = (0.01, 3.0)  # free correction exponent searched in this range
-OBSERVABLES = ("A_max", "v_max", "T_max")
+OBSERVABLES = ("A_max", "v_max", "T_max")  # on the grid h; N_lead at its lobes' peak grains
 
 
 def depth_grid(h_max: float, per_decade: int = PER_DECADE, h_min: float = H_MIN) -> np.ndarray:
@@ -67,6 +68,8 @@ class DeepSeries:
     T_max: np.ndarray
     err: dict  # observable -> relative error estimate per depth
     peaks: tuple[LeadingPeaks, ...] = field(repr=False)
+    lobe_h: np.ndarray = field(default=None, repr=False)  # N_lead's depths (lobe peak grains)
+    N_lead: np.ndarray = field(default=None, repr=False)
     wall_s: dict = field(default_factory=dict)
 
     def series(self, name: str) -> tuple[np.ndarray, np.ndarray]:
@@ -74,26 +77,35 @@ class DeepSeries:
 
     def to_dict(self) -> dict:
         """{"p", "peaks": {observable: [{h, value, err}]}, "wall_s"}, JSON-able."""
-        return {"p": self.p, "wall_s": self.wall_s, "peaks": {
-            name: [{"h": int(h), "value": float(x), "err": float(e)}
-                   for h, x, e in zip(self.h, getattr(self, name), self.err[name], strict=True)]
-            for name in OBSERVABLES}}
+        peaks = {name: [{"h": int(h), "value": float(x), "err": float(e)}
+                        for h, x, e in zip(self.h, getattr(self, name), self.err[name],
+                                           strict=True)]
+                 for name in OBSERVABLES}
+        if self.N_lead is not None:
+            peaks["N_lead"] = [{"h": int(h), "value": int(n), "err": 0}
+                               for h, n in zip(self.lobe_h, self.N_lead, strict=True)]
+        return {"p": self.p, "wall_s": self.wall_s, "peaks": peaks}
 
 
 def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
-                propagator: Propagator | None = None, progress=None) -> DeepSeries:
-    """The leading peaks on ``depth_grid(h_max)`` at v_i -> 0 (v_i = 1: the chain is linear)."""
+                propagator: Propagator | None = None, progress=None,
+                lobes: bool = True) -> DeepSeries:
+    """The leading peaks on ``depth_grid(h_max)`` at v_i -> 0 (v_i = 1: the chain is linear);
+    ``lobes``: N_lead too (numerics/pulse_lobe.py), at the grains where the lobes peak."""
     check_input(p, 1.0)
     grid = depth_grid(h_max, per_decade)
     t0 = time.perf_counter()
     prop = propagator or Propagator.of(p, h0=None, h_max=float(grid[-1]))
     t1 = time.perf_counter()
-    peaks = []
+    peaks, lobe_list = [], []
     decade = np.floor(np.log10(grid) + 1e-9).astype(int)
     for d in np.unique(decade):  # one node set (one recursion) per decade of depths
         group = prop.group(grid[decade == d])
         for i in range(len(group.depths)):
-            peaks.append(leading_peaks(group.pulse(i)))
+            pulse = group.pulse(i)
+            peaks.append(leading_peaks(pulse))
+            if lobes:
+                lobe_list.append(leading_lobe(pulse, peaks[-1].s_v_max))
             if progress:
                 progress(len(peaks), len(grid))
     t2 = time.perf_counter()
@@ -102,8 +114,10 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
            "v_max": np.array([pk.err_v for pk in peaks]) / np.abs(arr["v_max"]),
            "T_max": np.array([pk.err_T for pk in peaks]) / arr["T_max"]}
     wall = {"setup": t1 - t0, "peaks": t2 - t1, "total": t2 - t0}
+    lobe_h = np.array([lb.peak for lb in lobe_list], dtype=np.int64) if lobes else None
+    n_lead = np.array([lb.count for lb in lobe_list], dtype=float) if lobes else None
     return DeepSeries(float(p), grid, arr["A_max"], arr["v_max"], arr["T_max"], err,
-                      tuple(peaks), wall)
+                      tuple(peaks), lobe_h=lobe_h, N_lead=n_lead, wall_s=wall)
 
 
 def running_exponents(h, x, err=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -207,8 +221,12 @@ def analyse(series: DeepSeries, h_range=FIT_RANGE) -> dict:
     """{observable: {"local": [{h, exponent, err}], "asymptotic": CorrectionFit dict}}: the
     running exponents and X_inf with a free w (logarithmic variant at p = 3), JSON-able."""
     out = {}
-    for name in OBSERVABLES:
-        h, k, e = running_exponents(series.h, getattr(series, name), series.err[name])
+    names = OBSERVABLES + (("N_lead",) if series.N_lead is not None else ())
+    for name in names:
+        if name == "N_lead":  # an integer count: its rounding is the error, 0.5 grain
+            h, k, e = running_exponents(series.lobe_h, series.N_lead, 0.5 / series.N_lead)
+        else:
+            h, k, e = running_exponents(series.h, getattr(series, name), series.err[name])
         local = [{"h": float(a), "exponent": float(b), "err": float(math.hypot(c, EXPONENT_FLOOR))}
                  for a, b, c in zip(h, k, e, strict=True)]
         try:

@@ -93,6 +93,15 @@ class GradientTerms:
             coef[j] = np.fft.fft(samples) / M / CIRCLE ** powers
         return cls(float(a), int(order), powers, coef)
 
+    def horner(self, j: int) -> np.ndarray:
+        """The Laurent coefficients of g_j from x^(1-j) upwards, SERIES_TERMS of them."""
+        cached = self.__dict__.get("_horner", {})
+        if j not in cached:
+            pos = {int(pw): i for i, pw in enumerate(self.powers)}
+            cached[j] = np.array([self.coef[j - 1][pos[1 - j + i]] for i in range(SERIES_TERMS)])
+            object.__setattr__(self, "_horner", cached)
+        return cached[j]
+
     def g(self, j: int, x: np.ndarray) -> np.ndarray:
         """g_j(x) (1-based j), series inside SERIES_RADIUS, the closed form outside."""
         x = np.asarray(x, dtype=complex)
@@ -101,11 +110,10 @@ class GradientTerms:
         # g_j has a pole of order j - 1 at x = 0 (L_j ~ n^-j q^(1-j)); below, only roundoff.
         # Horner in x from x^(1-j), SERIES_TERMS terms (tests: 1e-14 of the closed form at 0.55)
         lo = 1 - j
-        idx = [int(np.flatnonzero(self.powers == lo + i)[0]) for i in range(SERIES_TERMS)]
         xs = x[small]
         acc = np.zeros_like(xs)
-        for i in reversed(idx):
-            acc = acc * xs + self.coef[j - 1][i]
+        for c in self.horner(j)[::-1]:
+            acc = acc * xs + c
         out[small] = acc * xs**lo
         if np.any(~small):
             out[~small] = _lambdified()[j - 1](x[~small], self.a)
