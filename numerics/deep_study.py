@@ -104,8 +104,9 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
         for i in range(len(group.depths)):
             pulse = group.pulse(i)
             peaks.append(leading_peaks(pulse))
-            if lobes:
-                lobe_list.append(leading_lobe(pulse, peaks[-1].s_v_max))
+            lobe = leading_lobe(pulse, peaks[-1].s_v_max) if lobes else None
+            if lobe is not None:  # None: the lobe still touches the top grain
+                lobe_list.append(lobe)
             if progress:
                 progress(len(peaks), len(grid))
     t2 = time.perf_counter()

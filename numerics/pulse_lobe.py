@@ -87,8 +87,9 @@ class _SmoothSnapshot:
         return (e @ amp).real / np.pi
 
 
-def _count(grains, v) -> tuple[int, int]:
-    """(peak grain, count) of the leading positive lobe of a snapshot (observables.py)."""
+def _count(grains, v) -> tuple[int, int] | None:
+    """(peak grain, count) of the leading positive lobe of a snapshot (observables.py); None
+    where the lobe still touches the top grain (observables.py skips those snapshots)."""
     top = float(np.max(v))
     front = int(np.flatnonzero(v > ARRIVAL_FRACTION * top)[-1])
     peak = front
@@ -98,18 +99,21 @@ def _count(grains, v) -> tuple[int, int]:
     while back > 0 and v[back - 1] > 0.0:
         back -= 1
     if back == 0:
+        if grains[0] <= 2:
+            return None
         raise TransformFailure("the lobe reaches the snapshot's top edge: widen BEHIND")
     return int(grains[peak]), front - back + 1
 
 
-def leading_lobe(pulse: Pulse, s_v: float) -> LeadingLobe:
-    """N_lead of the snapshot at t = tau_h + s_v (s_v: LeadingPeaks.s_v_max)."""
+def leading_lobe(pulse: Pulse, s_v: float) -> LeadingLobe | None:
+    """N_lead of the snapshot at t = tau_h + s_v (s_v: LeadingPeaks.s_v_max); None where the
+    lobe still touches the top grain."""
     prop, h = pulse.group.prop, pulse.h
     c_h = float(prop.lattice.c(h))
     if h <= EXACT_BELOW:
         grains, v = _exact(pulse, s_v, c_h)
-        peak, count = _count(grains, v)
-        return LeadingLobe(h, peak, count)
+        read = _count(grains, v)
+        return None if read is None else LeadingLobe(h, *read)
     span = c_h / pulse.omega_h
     m = np.linspace(-BEHIND * span, AHEAD * span, SAMPLES)
     snap = _SmoothSnapshot(pulse, s_v, m[0] - 1.0, m[-1] + 1.0)

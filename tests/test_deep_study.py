@@ -96,13 +96,14 @@ def test_deep_series_small_study():
     for name in ("A_max", "v_max"):
         assert np.all(s.err[name] < 1e-8)  # the peaks' budget
     doc = s.to_dict()
-    assert set(doc["peaks"]) == {"A_max", "v_max", "T_max"}
+    assert set(doc["peaks"]) == {"A_max", "v_max", "T_max", "N_lead"}
+    assert np.all(np.diff(s.N_lead) >= 0) and s.lobe_h[0] >= 10
 
 
 def test_analyse_document():
     s = deep_series(2.0, 1e4, per_decade=10)
     doc = analyse(s, h_range=(100, 1e4))
-    assert set(doc) == {"A_max", "v_max", "T_max"}
+    assert set(doc) == {"A_max", "v_max", "T_max", "N_lead"}
     fit = doc["v_max"]["asymptotic"]
     assert fit["err"] > 0 and fit["shifts"]["propagator"] > 0
     assert all(r["err"] > 0 for r in doc["A_max"]["local"])
