@@ -33,8 +33,9 @@ def main() -> None:
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
 
-    from numerics.deep_study import deep_series
     from verification.depth import study
+
+    from numerics.deep_study import deep_series
 
     times, deeps = [], []
     for _ in range(args.repeats):

@@ -112,7 +112,7 @@ def synthesis(bundle) -> dict:
     coincidence = next((f["claims"] for f in bundle.audit.get("findings", [])
                         if f["name"] == "depth-coincidence"), [])
     hertz = [r for r in asymptotic_rows(depth) if abs(r["p"] - 1.5) < 1e-12]
-    return {"N": depth["N"], "v_i": depth["v_i"], "p": depth["p"],
+    return {"N": depth["N"], "v_i": depth["v_i"], "h_max": depth.get("h_max"), "p": depth["p"],
             "failed": {k: d["failed"] for k, d in depth["studies"].items() if "failed" in d},
             "changed": [c for c in changes if c["changed"]], "claims": len(changes),
             "coincidence": coincidence, "hertz": hertz,

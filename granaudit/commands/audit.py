@@ -16,10 +16,11 @@ def add_arguments(parser) -> None:
                         help="decide the needs-numerics claims by simulation (cached)")
     parser.add_argument("--asymptotic", action="store_true",
                         help="with --numerics: each exponent claim's verdict as h -> infinity "
-                             "too, from depth studies (verification/measure/depth.py, cached)")
+                             "too, from the deep propagator to h = 1e12 (verification/measure/"
+                             "deep.py, cached)")
     parser.add_argument("--depth-N", type=int, default=None, dest="depth_N",
-                        help="with --asymptotic: chain length of the depth studies "
-                             "(default: theory/request.py DEPTH_N)")
+                        help="with --asymptotic: time-domain depth studies of this many grains "
+                             "at the claims' impulse instead of the deep propagator")
     parser.add_argument("--cache-dir", default=None, help="cache folder for --numerics")
     executor.add_arguments(parser)  # where --numerics simulates
 
@@ -50,9 +51,10 @@ def run(args) -> int:
                                       progress=bar.stage("simulating the needs-numerics claims"),
                                       precision=cached_document(cache))
             if args.asymptotic:
-                asymptotic = asymptotic_results(asymptotic_requests(audit.verdicts),
-                                                N=args.depth_N, executor=pool, cache=cache,
-                                                progress=bar.stage("depth studies"))[0]
+                asymptotic = asymptotic_results(
+                    asymptotic_requests(audit.verdicts), N=args.depth_N, executor=pool,
+                    cache=cache, progress=bar.stage("depth studies"),
+                    method="deep" if args.depth_N is None else "time")[0]
         audit = audit.with_numerics(results)
     if args.json:
         doc = audit.to_dict()

@@ -59,6 +59,8 @@ def _measure(ps, args, depth, bar) -> dict:
 
     vi = args.vi if args.vi is not None else (
         ASYMPTOTIC_VI if depth.mode == "asymptotic" else PAPER_VI)
+    if depth.mode == "asymptotic" and depth.N is None:
+        vi = 0.0  # the deep propagator's linear limit (--vi applies to time-domain depths)
     cache = None if args.no_cache else Cache(args.cache_dir)
     return measured(ps, vi, depth, cache, progress=bar.stage(f"depth {depth.label}")) | {
         "v_i": vi}
@@ -102,13 +104,14 @@ def _table(doc: dict, depth) -> None:
     asym = depth.mode == "asymptotic"
     cols = ["p", "h->oo" if asym else f"fit N={depth.N}", "err"]
     cols += ["deepest h", "local", "err"] if asym else []
+    digits = 6 if asym and depth.N is None else 4  # the deep propagator's exponents: ~1e-6
     rows = []
     for r in doc["points"]:
-        row = [f"{r['p']:.3g}", _f(r["measured"]), _f(r["err"])]
+        row = [f"{r['p']:.3g}", _f(r["measured"], digits), f"{r['err']:.1e}"]
         if asym:
             d = r["deepest"]
-            row += [f"{d['h']:.0f}", _f(d["exponent"]), _f(d["err"])]
-        rows.append([*row, _f(r["candidate"]), _f(r["z"], 2)])
+            row += [f"{d['h']:.3g}", _f(d["exponent"], digits), f"{d['err']:.1e}"]
+        rows.append([*row, _f(r["candidate"], digits), _f(r["z"], 2)])
     emit_table(f"{doc['observable']} exponent vs {doc['formula']} ({doc['depth']}, "
                f"v_i = {doc['v_i']:g})", [*cols, "candidate", "z"], rows)
 
@@ -143,8 +146,9 @@ def _known(args) -> int:
             for obs, entries in ranking.items() for e in entries]
     emit_table(f"known formulas, worst |z| over p = {', '.join(f'{p:g}' for p in ps)} "
                "(--json: the formulas)",
-               ["observable", "formula", *(f"{d.label} (N {d.N}, v_i {by_depth[d.label]['v_i']:g})"
-                                            for d in depths)], rows)
+               ["observable", "formula",
+                *(f"{d.label} ({d.where}, v_i {by_depth[d.label]['v_i']:g})" for d in depths)],
+               rows)
     return 1 if failed else 0
 
 

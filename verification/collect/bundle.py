@@ -52,11 +52,11 @@ FULL = dict(grid=_SCAN | {v: DEFAULT_P[::2] for v in DEFAULT_VI} | {0.1: DEFAULT
             | {1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))}, N=2000)
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
-# the depth study's chain length: the full report affords the requests' depth (theory/request.py
-# DEPTH_N; ~15 s a run at 1e5 grains); a quick report 8000 grains (under a second a run)
-QUICK_DEPTH_N = 8000
-DEPTH_KEEP = ("scene", "correction_exponent", "local", "asymptotic", "theory", "verdicts",
-              "energy_drift_rel", "wall_s", "cached", "failed")  # of each study, for the report
+# the depth studies: the deep propagator to h = 1e12 in the full report (verification/measure/
+# deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about half of that)
+QUICK_H_MAX = 1e8
+DEPTH_KEEP = ("scene", "method", "h_max", "correction_exponent", "local", "asymptotic", "theory",
+              "verdicts", "peaks", "wall_s", "cached", "failed")  # of each study, for the report
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
 HANKEL_X = tuple(10.0**k for k in range(-10, 17)) + (2.5e15,)
 
@@ -124,16 +124,18 @@ def asymptotic_requests_of(audit: dict) -> dict[str, NumericRequest]:
 
 def depth_document(audit: dict, quick: bool, executor: Executor, cache: Cache,
                    progress=None) -> dict:
-    """The depth study behind the asymptotic verdicts: one study per p of the requests, at
-    the requests' depth (QUICK_DEPTH_N when ``quick``), in parallel, cached per study."""
+    """The depth study behind the asymptotic verdicts: one deep study per p of the requests,
+    to h_max (QUICK_H_MAX when ``quick``), in parallel, cached per study."""
+    from verification.measure.deep import H_MAX
+
     requests = asymptotic_requests_of(audit)
     start = time.perf_counter()
-    answers, docs = asymptotic_results(requests, QUICK_DEPTH_N if quick else None, executor,
-                                       cache, progress)
-    first = next(iter(requests.values())).scenes
+    h_max = QUICK_H_MAX if quick else H_MAX
+    answers, docs = asymptotic_results(requests, executor=executor, cache=cache,
+                                       progress=progress, method="deep", h_max=h_max)
     by_id = {r["id"]: r for r in audit["claims"]}
     return json_safe({
-        "N": QUICK_DEPTH_N if quick else first.N, "requested_N": first.N, "v_i": first.v_i,
+        "method": "deep", "h_max": h_max, "N": None, "v_i": 0.0,
         "p": sorted(docs), "claims": answers,
         "studies": {f"{p:g}": {k: d[k] for k in DEPTH_KEEP if k in d} for p, d in docs.items()},
         "changes": [{"id": cid, "at_depth": by_id[cid]["verdict"], "asymptotic": a["verdict"]}

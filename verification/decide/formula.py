@@ -80,32 +80,52 @@ def parse_formula(text: str) -> sp.Expr:
 # ---------------------------------------------------------------------------------------
 
 PAPER_N = 2000  # the paper's chain: fits over its window, as the sweeps
-ASYMPTOTIC_N = 32000  # the depth studies' default: five p in well under a minute cold
+
 ASYMPTOTIC_VI = 1e-3  # the depth study's impulse (granaudit depth's default)
 PAPER_VI = 0.1  # the fits' impulse (granaudit exponents' default)
 
 
 @dataclass(frozen=True)
 class Depth:
-    """Where a formula is decided: ``asymptotic`` (X_inf from depth studies of N grains) or
-    ``fit`` (fits over [N/100, N/2] at N; ``paper`` is N = PAPER_N)."""
+    """Where a formula is decided: ``asymptotic`` (X_inf from the deep propagator to h_max in
+    the linear limit, or, with N, from time-domain depth studies of N grains) or ``fit`` (fits
+    over [N/100, N/2] at N; ``paper`` is N = PAPER_N)."""
 
     mode: str
-    N: int
+    N: int | None
     label: str
+    h_max: float | None = None
 
     def to_dict(self) -> dict:
-        what = (f"exponent as h -> infinity (correction-to-scaling fit, depth studies of "
-                f"N = {self.N})" if self.mode == "asymptotic" else
-                f"power-law fit over h in [N/100, N/2] at N = {self.N}")
-        return {"depth": self.label, "mode": self.mode, "N": self.N, "what": what}
+        if self.mode == "asymptotic" and self.N is None:
+            what = (f"exponent as h -> infinity (correction-to-scaling fit with a free w, deep "
+                    f"propagator to h = {self.h_max:.3g}, linear limit)")
+        elif self.mode == "asymptotic":
+            what = (f"exponent as h -> infinity (correction-to-scaling fit, depth studies of "
+                    f"N = {self.N})")
+        else:
+            what = f"power-law fit over h in [N/100, N/2] at N = {self.N}"
+        return {"depth": self.label, "mode": self.mode, "N": self.N, "h_max": self.h_max,
+                "what": what}
+
+    @property
+    def where(self) -> str:
+        """The depth in a few words, for table headers."""
+        if self.mode == "asymptotic" and self.N is None:
+            return f"h_max {self.h_max:.3g}, v_i -> 0"
+        return f"N {self.N}"
 
 
 def parse_depth(text, N: int | None = None) -> Depth:
-    """``asymptotic`` (studies of N grains, default ASYMPTOTIC_N), ``paper`` or an integer."""
+    """``asymptotic`` (the deep propagator to H_MAX; with N, time-domain studies of N grains),
+    ``paper`` or an integer."""
     text = str(text).strip()
     if text == "asymptotic":
-        return Depth("asymptotic", ASYMPTOTIC_N if N is None else int(N), "asymptotic")
+        if N is None:
+            from verification.measure.deep import H_MAX
+
+            return Depth("asymptotic", None, "asymptotic", H_MAX)
+        return Depth("asymptotic", int(N), "asymptotic")
     if N is not None:
         raise ValueError(f"--N sets the depth studies' length; with --depth {text} the "
                          "depth itself is the chain length")
@@ -149,9 +169,10 @@ def measured(ps, v_i: float, depth: Depth, cache=None, progress=None) -> dict:
     """{"rows": {observable: [{p, measured, err, deepest}]}, "failed": [{p, reason}]}:
     every observable at every p, at ``depth`` (cached like sweeps)."""
     if depth.mode == "asymptotic":
-        from verification.runs.depth_studies import studies
+        from verification.runs.depth_studies import deep_studies, studies
 
-        by_p = studies(ps, v_i, depth.N, cache=cache, progress=progress)
+        by_p = (deep_studies(ps, depth.h_max, cache=cache, progress=progress) if depth.N is None
+                else studies(ps, v_i, depth.N, cache=cache, progress=progress))
         docs = [by_p[float(p)] for p in ps]
         return {"rows": _asymptotic_rows(docs), "failed": _failures(docs)}
     from verification.measure.exponents import depth_scene

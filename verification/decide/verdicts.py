@@ -261,11 +261,16 @@ def _asymptotic_point(doc: dict, p: float, name: str) -> dict:
             "z": {w: v["z"] for w, v in doc["verdicts"][name].items()}}
 
 
-def _depth_N(studies: dict) -> int:
-    return next(iter(studies.values()))["scene"]["N"]
+def depth_words(studies: dict, v_i: float) -> str:
+    """Where the asymptotic exponents come from, in words: the deep propagator's depth (the
+    linear limit) or the time-domain chain's length and impulse."""
+    doc = next(iter(studies.values()))
+    if doc.get("method") == "deep":
+        return f"deep propagator to h = {doc['h_max']:.3g}, linear limit v_i -> 0"
+    return f"depth study, N = {doc['scene']['N']}, v_i = {v_i:g}"
 
 
-def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) -> dict:
+def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, where: str) -> dict:
     """The claim "at large p the grain velocity deviates": as _fig3_deviation, on the z of X_inf;
     regime-limited where it deviates at the largest p but not at every listed p."""
     z = {(pt["p"], pt["observable"]): abs(pt["z"]["paper"]) for pt in points}
@@ -283,7 +288,7 @@ def _asymptotic_deviation(req: NumericRequest, points: list, lost: str, N: int) 
     pairs += f"; the velocity deviates (|z_v| >= {Z_BUDGET:g}, > |z_A|) at p = " + (
         ", ".join(where) or "none")
     return {"verdict": verdict, "points": points, "summary": f"as h -> oo, {pairs}",
-            "evidence": f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): {pairs}"
+            "evidence": f"as h -> oo ({where}): {pairs}"
                         + lost}
 
 
@@ -314,19 +319,18 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
         return {"verdict": "needs-numerics", "points": points,
                 "evidence": f"undecided: no asymptotic exponent with an error at these p{lost}"}
     if req.asserts == "deviation":
-        return _asymptotic_deviation(req, points, lost, _depth_N(studies))
+        return _asymptotic_deviation(req, points, lost, depth_words(studies, req.scenes.v_i))
     agree = [pt for pt in finite if abs(pt["z"]["paper"]) < Z_BUDGET]
     # a failed study leaves its points undecided (named in the evidence), not disagreeing
     verdict = ("holds" if len(agree) == len(points) else "regime-limited" if agree
                else "fails")
-    N = _depth_N(studies)
 
     where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: {pt['exponent']:+.4f} +- "
                       f"{pt['err']:.4f} (" + ", ".join(f"{BY_FIELD[w].key} z = {z:+.1f}"
                                                        for w, z in pt["z"].items())
                       + f"; nearest {' = '.join(nearest_laws(pt)) or 'none'})"
                       for pt in points)
-    ev = (f"as h -> oo (depth study, N = {N}, v_i = {req.scenes.v_i:g}): the paper's law "
+    ev = (f"as h -> oo ({depth_words(studies, req.scenes.v_i)}): the paper's law "
           f"agrees (|z| < {Z_BUDGET:g}) at {len(agree)}/{total} (p, observable) points; "
           f"X_inf +- err: {where}{lost}")
     far = max(finite, key=lambda pt: abs(pt["z"]["paper"]))
@@ -343,11 +347,15 @@ def depth_grid(requests: dict[str, NumericRequest]) -> list[float]:
 
 
 def asymptotic_results(requests: dict[str, NumericRequest], N: int | None = None,
-                       executor=None, cache=None, progress=None) -> tuple[dict, dict]:
+                       executor=None, cache=None, progress=None, method: str = "deep",
+                       h_max: float | None = None) -> tuple[dict, dict]:
     """({claim id: asymptotic answer}, {p: depth document}) for the asymptotic-exponent
     requests (theory/request.asymptotic_requests); the studies run once per p, in parallel
-    through ``executor``, cached; ``N``: the depth to afford (default: the requests')."""
-    from verification.runs.depth_studies import studies as depth_studies
+    through ``executor``, cached.  ``method`` "deep": the deep propagator to ``h_max``
+    (default verification/measure/deep.H_MAX), the linear limit; "time": time-domain studies
+    of ``N`` grains (default: the requests') at the requests' impulse."""
+    from verification.measure import deep
+    from verification.runs import depth_studies
 
     if not requests:
         return {}, {}
@@ -355,8 +363,14 @@ def asymptotic_results(requests: dict[str, NumericRequest], N: int | None = None
     if bad or len({(r.scenes.v_i, r.scenes.N) for r in requests.values()}) != 1:
         raise ValueError(f"asymptotic requests of one v_i and N only, got {bad or requests}")
     first = next(iter(requests.values())).scenes
-    docs = depth_studies(depth_grid(requests), first.v_i, int(N or first.N), executor, cache,
-                         progress)
+    if method == "deep":
+        docs = depth_studies.deep_studies(depth_grid(requests), h_max or deep.H_MAX, executor,
+                                          cache, progress)
+    elif method == "time":
+        docs = depth_studies.studies(depth_grid(requests), first.v_i, int(N or first.N),
+                                     executor, cache, progress)
+    else:
+        raise ValueError(f"method must be deep or time, got {method!r}")
     return {cid: asymptotic_answer(r, docs) for cid, r in requests.items()}, docs
 
 

@@ -1,5 +1,6 @@
-"""Depth studies through the cache: one scene (``cached_study``) and a grid over p
-(``studies``) through the one grid runner (verification/runs/grid.py)."""
+"""Depth studies through the cache: one scene in the time domain (``cached_study``), one p
+from the deep propagator (``cached_deep``), and a grid over p of either (``studies`` and
+``deep_studies``) through the one grid runner (verification/runs/grid.py)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
 from numerics.scene import Scene
 from store.cache import json_safe
+from verification.measure import deep
 from verification.measure.depth import JOB, study, study_job
 from verification.measure.scaling import check_length
 from verification.runs.grid import Point, run_grid
@@ -36,3 +38,51 @@ def studies(ps, v_i: float, N: int, executor=None, cache=None, progress=None) ->
     points = [Point(dict(p=p, v_i=float(v_i), N=int(N)), (p, float(v_i), int(N))) for p in ps]
     outcomes = run_grid(JOB, study_job, points, executor, cache, progress)
     return {p: o.result | {"cached": o.cached} for p, o in zip(ps, outcomes, strict=True)}
+
+
+DEEP_JOB = "depth-deep"
+
+
+def cached_deep(p: float, h_max: float = deep.H_MAX, cache=None, progress=None) -> dict:
+    """``deep.deep_study`` through the cache, keyed by p, h_max and the code."""
+    def compute() -> dict:
+        return deep.deep_study(p, h_max, progress=progress)
+
+    if cache is None:
+        return compute() | {"cached": False}
+    doc, cached = cache.get_or_compute(DEEP_JOB, compute, p=float(p), h_max=float(h_max))
+    return doc | {"cached": cached}
+
+
+VALIDATION_JOB = "depth-validation"
+
+
+def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
+    """The deep study's check against the time-domain chain of N grains at v_i (the time
+    domain's runs and the propagator at its grains: verification/measure/deep.validation)."""
+    from verification.measure.depth import observe
+
+    def compute() -> dict:
+        return json_safe(deep.validation(p, v_i, observe(p, v_i, N, progress=progress)))
+
+    if cache is None:
+        return compute() | {"cached": False}
+    doc, cached = cache.get_or_compute(VALIDATION_JOB, compute, p=float(p), v_i=float(v_i),
+                                       N=int(N))
+    return doc | {"cached": cached}
+
+
+def deep_studies(ps, h_max: float = deep.H_MAX, executor=None, cache=None,
+                 progress=None) -> dict:
+    """{p: deep study document} for every p, in parallel and cached as ``studies``."""
+    from numerics.deep_study import check_h_max
+    from numerics.propagator import check_input
+
+    check_h_max(h_max)
+    ps = sorted({float(p) for p in ps})
+    for p in ps:  # bad input refused before any work
+        check_input(p, 1.0)
+    points = [Point(dict(p=p, h_max=float(h_max)), (p, float(h_max))) for p in ps]
+    outcomes = run_grid(DEEP_JOB, deep.deep_job, points, executor, cache, progress)
+    return {p: o.result | {"cached": o.cached} for p, o in zip(ps, outcomes, strict=True)}
+

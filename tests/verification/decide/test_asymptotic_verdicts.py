@@ -152,11 +152,29 @@ def test_asymptotic_results_runs_each_p_once(monkeypatch):
 
     monkeypatch.setattr(verification.runs.depth_studies, "studies", fake_studies)
     reqs = {"a": asym(("A_max",), (1.5, 2.0)), "b": asym(("v_max",), (2.0, 3.0))}
-    answers, docs = verdicts.asymptotic_results(reqs, N=4000)
+    answers, docs = verdicts.asymptotic_results(reqs, N=4000, method="time")
     assert calls == [((1.5, 2.0, 3.0), DEPTH_VI, 4000)] and set(answers) == {"a", "b"}
     with pytest.raises(ValueError):  # another kind is not this function's to answer
         verdicts.asymptotic_results({"x": NumericRequest(
             "agreement-up-to", ("A_max",), Scenes((1.5,), 0.1, 2000))})
+
+
+def test_asymptotic_results_run_each_p_once_in_the_deep_propagator(monkeypatch):
+    calls = []
+
+    def fake_deep(ps, h_max, executor, cache, progress):
+        calls.append((tuple(ps), h_max))
+        return {p: depth_doc(p, {"A_max": 0.0, "v_max": 0.0}) | {"method": "deep", "h_max": h_max}
+                for p in ps}
+
+    import verification.runs.depth_studies
+
+    monkeypatch.setattr(verification.runs.depth_studies, "deep_studies", fake_deep)
+    reqs = {"a": asym(("A_max",), (1.5, 2.0)), "b": asym(("v_max",), (2.0, 3.0))}
+    answers, _ = verdicts.asymptotic_results(reqs, h_max=1e9)
+    assert calls == [((1.5, 2.0, 3.0), 1e9)] and set(answers) == {"a", "b"}
+    with pytest.raises(ValueError, match="method"):
+        verdicts.asymptotic_results(reqs, method="fast")
 
 
 # --- the finding, from both verdicts --------------------------------------------------------

@@ -1,0 +1,142 @@
+"""The depth study of one p from the deep propagator (numerics/propagator.py): the leading
+peaks of the linear chain [HJK eq. 3] on a geometric grid h = 10 .. h_max, their running
+exponents and X_inf with a freely fitted correction exponent (numerics/deep_study.py),
+against every theory set [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
+
+The document has the time-domain study's shape (verification/measure/depth.py: scene, local,
+asymptotic, theory, verdicts) so every reader of depth studies reads this one too, plus
+``method``, ``h_max``, ``peaks`` and the correction exponent fitted beside theory's.  It is the
+linear limit v_i -> 0 (peaks per unit impulse): the laws are decided there; what a finite
+impulse adds is the time domain's to show.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from numerics.deep_study import FIT_RANGE, analyse, check_h_max, deep_series
+from numerics.propagator import Propagator, check_input, matching_depth
+from numerics.pulse_peaks import leading_peaks
+from store.cache import json_safe
+from verification.measure.depth import correction_exponent, theory_table, verdicts
+
+METHOD = "deep"
+H_MAX = 1e12  # the issue's depth: local exponents there to ~1e-5 from a propagator exact to 1e-6
+FIT_DECADES = math.log10(FIT_RANGE[1] / FIT_RANGE[0])  # the correction fit's span: six decades
+MIN_FIT_START = 100.0  # a shallower study fits from here (past the top's transient)
+
+
+def fit_range(h_max: float) -> tuple[float, float]:
+    """The deepest FIT_DECADES decades below h_max, starting no shallower than MIN_FIT_START."""
+    return max(MIN_FIT_START, h_max / 10**FIT_DECADES), h_max
+
+
+def _local(rows: list[dict]) -> list[dict]:
+    """The running exponents in the time-domain study's form: each centred difference spans
+    its two neighbours on the grid (h_lo, h_hi)."""
+    out = []
+    for i, r in enumerate(rows):
+        lo = rows[i - 1]["h"] if i else r["h"]
+        hi = rows[i + 1]["h"] if i + 1 < len(rows) else r["h"]
+        out.append({"observable": None, "h": r["h"], "h_lo": lo, "h_hi": hi,
+                    "exponent": r["exponent"], "stat_err": r["err"], "sys_err": 0.0,
+                    "err": r["err"]})
+    return out
+
+
+def _asymptotic(fit: dict, w_theory: float) -> dict:
+    """X_inf in the time-domain study's form, with the fitted w beside theory's."""
+    if "reason" in fit:
+        return {"exponent": math.nan, "err": math.nan, "method": "none",
+                "reason": fit["reason"]}
+    lo, hi = fit["h_range"]
+    method = (f"X_inf + C h^-w over h = {lo:.3g}..{hi:.3g}, w fitted freely: {fit['w']:.3g} "
+              f"+- {fit['w_err']:.2g} (theory's leading-pulse w: {w_theory:.3g})")
+    return {"exponent": fit["x_inf"], "err": fit["err"], "stat_err": fit["stat_err"],
+            "sys_err": math.sqrt(max(fit["err"] ** 2 - fit["stat_err"] ** 2, 0.0)),
+            "method": method, "w": fit["w"], "w_err": fit["w_err"], "w_theory": w_theory,
+            "points": fit["points"], "shifts": fit["shifts"],
+            "respects_trend": fit["respects_trend"], "log_fit": fit["log_fit"]}
+
+
+def plan(p: float, h_max: float) -> dict:
+    """What the deep study integrates and why (the time-domain study's ``plan`` field)."""
+    h0 = matching_depth(p, h_max)
+    return {"method": METHOD, "h_max": h_max, "matching_depth": h0, "reasons": [
+        "deep propagator (numerics/propagator.py): the linear lattice of [HJK eq. 3] in the "
+        "frequency domain, exact to the matching depth, the outgoing wave below it",
+        f"matching depth h0 = {h0}: the pulse's deepest frequency resolves the grading there "
+        "to the outgoing wave's accuracy (numerics/propagator.matching_depth)",
+        "linear limit v_i -> 0: peaks per unit impulse; the impulse's own mark is the "
+        "time domain's (granaudit depth --method time or auto)",
+        f"grid h = 10 .. {h_max:.3g}, ten depths per decade; X_inf fitted over h = "
+        f"{fit_range(h_max)[0]:.3g} .. {h_max:.3g} with w free"]}
+
+
+def deep_study(p: float, h_max: float = H_MAX, progress=None) -> dict:
+    """The `granaudit depth --method deep` document of one p (see module doc)."""
+    check_input(p, 1.0)
+    check_h_max(h_max)
+    start = time.perf_counter()
+    series = deep_series(p, h_max, progress=progress)
+    analysed = analyse(series, fit_range(h_max))
+    w = correction_exponent(p)
+    local = {}
+    for name, a in analysed.items():
+        local[name] = _local(a["local"])
+        for r in local[name]:
+            r["observable"] = name
+    asym = {name: _asymptotic(a["asymptotic"], w) for name, a in analysed.items()}
+    theory = theory_table(p)
+    return json_safe({
+        "scene": {"p": p, "v_i": 0.0, "impulse": "linear limit v_i -> 0 (per unit impulse)",
+                  "h_max": h_max, "N": None},
+        "method": METHOD, "h_max": h_max, "plan": plan(p, h_max),
+        "correction_exponent": {"w": w, "source": "theory/leading_pulse.py",
+                                "fitted": {n: a.get("w") for n, a in asym.items()}},
+        "local": local, "asymptotic": asym, "theory": theory,
+        "verdicts": verdicts(asym, theory),
+        "peaks": {name: [{"h": r["h"], "value": r["value"]} for r in rows]
+                  for name, rows in series.to_dict()["peaks"].items()},
+        "propagator_s": series.wall_s,
+        "wall_s": time.perf_counter() - start,
+    })
+
+
+def deep_job(p: float, h_max: float) -> dict:
+    """``deep_study`` for a grid runner (a top-level function: any executor can pickle it)."""
+    return deep_study(p, h_max)
+
+
+VALIDATED = ("A_max", "v_max")  # the peaks compared with the time domain, per unit impulse
+
+
+def linear_peaks(p: float, depths) -> dict:
+    """{A_max, v_max: array} of the linear chain per unit impulse at integer ``depths``."""
+    depths = np.asarray(depths, dtype=np.int64)
+    group = Propagator.of(p, h0=None, h_max=float(depths.max())).group(depths)
+    peaks = [leading_peaks(group.pulse(i)) for i in range(len(depths))]
+    return {name: np.array([getattr(pk, name) for pk in peaks]) for name in VALIDATED}
+
+
+def validation(p: float, v_i: float, measured: dict) -> dict:
+    """The time-domain study's peaks (``measured``: verification/measure/depth.observe) against
+    the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable holds
+    the time domain's step error and the impulse's own nonlinear mark together."""
+    obs = measured["obs"]["base"]
+    out = {"v_i": v_i, "N": measured["scene"].N, "max_rel_diff": {}, "grains": {}}
+    h_all = []
+    for name in VALIDATED:
+        h, x = obs.series(name, "first")
+        keep = np.asarray(h) >= 10
+        h, x = np.asarray(h)[keep].astype(np.int64), np.asarray(x)[keep]
+        deep_x = linear_peaks(p, h)[name] * v_i
+        out["max_rel_diff"][name] = float(np.max(np.abs(x / deep_x - 1.0)))
+        out["grains"][name] = int(len(h))
+        h_all += list(h)
+    out["h_checked"] = [int(min(h_all)), int(max(h_all))]
+    return out
+
