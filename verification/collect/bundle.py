@@ -53,8 +53,8 @@ FULL = dict(grid=_SCAN | {v: DEFAULT_P[::2] for v in DEFAULT_VI} | {0.1: DEFAULT
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 # the depth studies: the deep propagator to h = 1e12 in the full report (verification/measure/
-# deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about half of that)
-QUICK_H_MAX = 1e8
+# deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about 1 s a p)
+QUICK_H_MAX = 1e5
 DEPTH_KEEP = ("scene", "method", "h_max", "correction_exponent", "local", "asymptotic", "theory",
               "verdicts", "peaks", "wall_s", "cached", "failed")  # of each study, for the report
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
