@@ -25,7 +25,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from numerics.propagator import H_MAX, Propagator, check_input
+from numerics.propagator import H_MAX, Propagator, TransformFailure, check_input
 from numerics.pulse_lobe import leading_lobe
 from numerics.pulse_peaks import LeadingPeaks, leading_peaks
 
@@ -71,6 +71,7 @@ class DeepSeries:
     lobe_h: np.ndarray = field(default=None, repr=False)  # N_lead's depths (lobe peak grains)
     N_lead: np.ndarray = field(default=None, repr=False)
     wall_s: dict = field(default_factory=dict)
+    lobe_failed: tuple = ()  # (h, reason) where N_lead could not be read: left out, said so
 
     def series(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         return self.h, getattr(self, name)
@@ -97,14 +98,18 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     t0 = time.perf_counter()
     prop = propagator or Propagator.of(p, h0=None, h_max=float(grid[-1]))
     t1 = time.perf_counter()
-    peaks, lobe_list = [], []
+    peaks, lobe_list, lobe_failed = [], [], []
     decade = np.floor(np.log10(grid) + 1e-9).astype(int)
     for d in np.unique(decade):  # one node set (one recursion) per decade of depths
         group = prop.group(grid[decade == d])
         for i in range(len(group.depths)):
             pulse = group.pulse(i)
             peaks.append(leading_peaks(pulse))
-            lobe = leading_lobe(pulse, peaks[-1].s_v_max) if lobes else None
+            try:
+                lobe = leading_lobe(pulse, peaks[-1].s_v_max) if lobes else None
+            except TransformFailure as exc:  # N_lead alone is lost at this depth, not A, v, T
+                lobe_failed.append((int(group.depths[i]), str(exc)))
+                lobe = None
             if lobe is not None:  # None: the lobe still touches the top grain
                 lobe_list.append(lobe)
             if progress:
@@ -118,7 +123,8 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     lobe_h = np.array([lb.peak for lb in lobe_list], dtype=np.int64) if lobes else None
     n_lead = np.array([lb.count for lb in lobe_list], dtype=float) if lobes else None
     return DeepSeries(float(p), grid, arr["A_max"], arr["v_max"], arr["T_max"], err,
-                      tuple(peaks), lobe_h=lobe_h, N_lead=n_lead, wall_s=wall)
+                      tuple(peaks), lobe_h=lobe_h, N_lead=n_lead, wall_s=wall,
+                      lobe_failed=tuple(lobe_failed))
 
 
 def running_exponents(h, x, err=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

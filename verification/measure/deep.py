@@ -102,6 +102,7 @@ def deep_study(p: float, h_max: float = H_MAX, progress=None) -> dict:
         "peaks": {name: [{"h": r["h"], "value": r["value"]} for r in rows]
                   for name, rows in series.to_dict()["peaks"].items()},
         "propagator_s": series.wall_s,
+        "N_lead_failed": [{"h": h, "reason": why} for h, why in series.lobe_failed],
         "wall_s": time.perf_counter() - start,
     })
 

@@ -10,12 +10,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-from verification.observables import crossing_time, first_peak, grain_series
 
 from numerics.propagator import Propagator
 from numerics.pulse_peaks import leading_peaks
 from numerics.scene import Scene
 from numerics.trajectory import simulate
+from verification.measure.observables import crossing_time, first_peak, grain_series
 
 RECORD = (10, 30, 100, 300, 1000)
 V = 1e-7

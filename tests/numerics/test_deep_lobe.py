@@ -3,13 +3,13 @@ snapshot read by verification/observables.py, and its smooth (deep) path against
 
 import numpy as np
 import pytest
-from verification.observables import leading_lobe as td_lobe
 
 import numerics.pulse_lobe as PL
 from numerics.linear import LinearChain
 from numerics.propagator import Propagator
 from numerics.pulse_peaks import leading_peaks
 from numerics.scene import Scene
+from verification.measure.observables import leading_lobe as td_lobe
 
 
 @pytest.mark.parametrize("p", [1.5, 2.0])
