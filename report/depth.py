@@ -16,7 +16,6 @@ import numpy as np
 from report import figures as F
 from theory.exponents import SETS
 
-FIGURE_P = (1.0, 1.5, 2.0, 3.0, 6.0)  # the p drawn (of those studied); the CSV has every p
 THEORIES = tuple(s.field for s in SETS.values())  # the depth study's table fields
 THEORY_STYLE = {"paper": ("k", "-"), "lattice_dispersion": ("#d62728", (0, (2, 2))),
                 "leading_pulse": ("#2ca02c", (0, (5, 1, 1, 1)))}
@@ -32,48 +31,59 @@ def _done(depth: dict) -> dict:
     return {k: d for k, d in depth["studies"].items() if "failed" not in d}
 
 
-def _shown(depth: dict) -> list[str]:
-    have = _done(depth)
-    shown = [f"{p:g}" for p in FIGURE_P if f"{p:g}" in have]
-    return shown or list(have)[:5]
+def _limits(doc: dict, name: str) -> tuple[float, float]:
+    """A y-range that shows every law at this p and the deeper half of the running exponents
+    (the shallow transient would flatten the difference the panel is for)."""
+    loc = doc["local"][name]
+    deep = [_num(r["exponent"]) for r in loc[len(loc) // 2:]]
+    values = [v for v in deep + [doc["theory"][w][name] for w in THEORIES] if math.isfinite(v)]
+    lo, hi = min(values), max(values)
+    pad = max(0.25 * (hi - lo), 2e-3)
+    return lo - pad, hi + pad
 
 
 def running_exponents(depth: dict, folder: pathlib.Path) -> F.Figure:
-    """Four panels: local exponents d ln X / d ln h against h with their errors, at several
-    p, and each theory's law at that p as a horizontal line in the same colour family."""
+    """Small multiples: one row per p, one column per observable; the running exponents
+    d ln X / d ln h against h with their errors, and each theory's law at that p as a
+    horizontal line (one line style per law, the same in every panel)."""
     plt = F.plt
-    fig, axes = plt.subplots(2, 2, figsize=(6.8, 5.8), sharex=True, layout="constrained")
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    done = _done(depth)
+    keys = sorted(done, key=float)
+    fig, axes = plt.subplots(len(keys), len(F.OBSERVABLES), figsize=(7.0, 0.8 * len(keys) + 0.9),
+                             sharex=True, squeeze=False, layout="constrained")
     rows = []
-    for doc in _done(depth).values():
+    for doc in done.values():
         for name in F.OBSERVABLES:
             rows += [[doc["scene"]["p"], name, r["h"], r["h_lo"], r["h_hi"], r["exponent"],
                       r["err"]] + [doc["theory"][w][name] for w in THEORIES]
                      for r in doc["local"][name]]
-    for ax, name in zip(axes.flat, F.OBSERVABLES, strict=True):
-        for k, key in enumerate(_shown(depth)):
-            doc, c = _done(depth)[key], colours[k % len(colours)]
-            loc = doc["local"][name]
+    for i, key in enumerate(keys):
+        doc = done[key]
+        for j, name in enumerate(F.OBSERVABLES):
+            ax, loc = axes[i, j], doc["local"][name]
             h = np.array([_num(r["h"]) for r in loc])
             y = np.array([_num(r["exponent"]) for r in loc])
             e = np.array([_num(r["err"]) for r in loc])
-            ax.errorbar(h, y, yerr=e, fmt="o-", ms=2.5, lw=0.8, capsize=1.5, color=c,
-                        label=f"p = {key}")
+            ax.fill_between(h, y - e, y + e, color="C0", alpha=0.35, lw=0)
+            ax.plot(h, y, color="C0", lw=0.9)
             for w in THEORIES:
-                ax.axhline(doc["theory"][w][name], color=c, ls=THEORY_STYLE[w][1], lw=0.8,
-                           alpha=0.8)
-        ax.set_xscale("log")
-        F._plain_log(ax, "x")
-        ax.set_title(F.LABELS[name])
-    for ax in axes[:, 0]:
-        ax.set_ylabel("local exponent d ln X / d ln h")
-    for ax in axes[1]:
-        ax.set_xlabel("depth h (grains)")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
+                ax.axhline(doc["theory"][w][name], color=THEORY_STYLE[w][0],
+                           ls=THEORY_STYLE[w][1], lw=0.8)
+            ax.set_ylim(*_limits(doc, name))
+            ax.set_xscale("log")
+            ax.tick_params(labelsize=6)
+            if i == 0:
+                ax.set_title(F.LABELS[name], fontsize=7)
+            if j == 0:
+                ax.set_ylabel(f"p = {key}", fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("depth h (grains)", fontsize=7)
+    handles = [plt.Line2D([], [], color="C0", lw=0.9)]
+    labels = ["running exponent (band: its error)"]
     for w in THEORIES:
-        handles.append(plt.Line2D([], [], color="0.3", ls=THEORY_STYLE[w][1], lw=0.8))
+        handles.append(plt.Line2D([], [], color=THEORY_STYLE[w][0], ls=THEORY_STYLE[w][1], lw=0.8))
         labels.append(f"{THEORY_LABEL[w]} law")
-    fig.legend(handles, labels, loc="outside lower center", ncol=4)
+    fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=7)
     header = ["p", "observable", "h", "h_lo", "h_hi", "exponent", "err",
               *(f"theory_{w}" for w in THEORIES)]
     return F._finish(fig, folder, F.STEMS["running_exponents"], header, rows)
