@@ -33,7 +33,7 @@ def main() -> None:
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
 
-    from verification.depth import study
+    from verification.measure.depth import study
 
     from numerics.deep_study import deep_series
 

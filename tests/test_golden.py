@@ -66,3 +66,32 @@ def test_resimulated_extrapolation_stays_inside_its_error_bar():
         # two depths of one extrapolation: consistent within the project's z budget
         gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
         assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)
+
+
+DEEP = GOLDEN.get("deep")
+
+
+def test_deep_anchors_say_how_they_were_made():
+    assert DEEP is not None, "tests/golden/make_exponents.py --part deep has not been run"
+    assert DEEP["made_by"] == "python tests/golden/make_exponents.py --part deep"
+    assert [r["p"] for r in DEEP["grid"]] == [1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0]
+    for row in DEEP["grid"]:
+        assert all(o["err"] > 0 for o in row["observables"].values()), row["p"]
+
+
+def test_rerun_deep_extrapolation_stays_inside_its_error_bar():
+    """The reduced deep study (p = 3/2 to h = 1e5, seconds) re-run: X_inf within the pinned
+    error; and the pinned reduced X_inf agrees with the pinned one to h = 1e12 within the
+    budget (two depths of one extrapolation)."""
+    from theory.verdict import Z_BUDGET
+    from verification.measure.deep import deep_study
+
+    pinned = DEEP["reduced"]
+    doc = deep_study(pinned["p"], pinned["h_max"])
+    deep = next(r for r in DEEP["grid"] if r["p"] == pinned["p"])
+    for name, o in pinned["observables"].items():
+        now = doc["asymptotic"][name]["exponent"]
+        assert abs(now - o["exponent"]) <= o["err"], (name, now, o["exponent"], o["err"])
+        d = deep["observables"][name]
+        gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
+        assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)

@@ -2,11 +2,14 @@
 
     .venv/bin/python tests/golden/make_exponents.py                 # everything
     .venv/bin/python tests/golden/make_exponents.py --part asymptotic [--N 100000]
+    .venv/bin/python tests/golden/make_exponents.py --part deep
 
 ``fits``: exponents fitted at N = 2000 over the paper's window (verification/runs/sweep.py).
 ``asymptotic``: exponents as h -> infinity with their errors, from depth studies
 (verification/measure/depth.py) at ASYMPTOTIC_P, run in parallel, plus one REDUCED study at a
-small N that tests/test_golden.py re-simulates.  ``--part`` rewrites only that part of the file.
+small N that tests/test_golden.py re-simulates.  ``deep``: the same from the deep propagator to
+h = 1e12 in the linear limit (verification/measure/deep.py), plus one REDUCED_DEEP study to
+h = 1e5 that the test re-runs.  ``--part`` rewrites only that part of the file.
 
 Regression anchors, not expectations: tests/test_golden.py fails when a formula changes
 or a re-simulated exponent leaves the error bar recorded here.
@@ -22,7 +25,8 @@ import time
 from store.atomic_file import write_text
 from store.cache import Cache, code_version
 from theory.exponents import SETS
-from verification.runs.depth_studies import studies
+from verification.measure.deep import H_MAX
+from verification.runs.depth_studies import deep_studies, studies
 from verification.runs.sweep import sweep
 
 GRID_P = (1.0, 1.5, 2.0, 3.0, 4.5, 6.0)
@@ -32,6 +36,7 @@ ASYMPTOTIC_P = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)  # the depth issue's p 
 ASYMPTOTIC_VI = 1e-3  # the depth study's impulse (granaudit depth's default)
 REDUCED = {"p": 1.5, "N": 8000}  # a study the golden test can afford (~10 s)
 KEEP_ASYMPTOTIC = ("exponent", "stat_err", "sys_err", "err", "method", "w")
+REDUCED_DEEP = {"p": 1.5, "h_max": 1e5}  # a deep study the golden test can afford (~2 s)
 PATH = pathlib.Path(__file__).with_name("exponents.json")
 
 
@@ -66,9 +71,30 @@ def asymptotic_part(n_deep: int, cache: Cache | None) -> dict:
         "grid": [_entry(d) for d in deep], "reduced": _entry(reduced)}}
 
 
+def _deep_entry(doc: dict) -> dict:
+    """One deep study as pinned: X_inf, its error and fitted w, the deepest running exponent."""
+    return {"p": doc["scene"]["p"], "h_max": doc["h_max"], "wall_s": doc["wall_s"],
+            "observables": {name: {k: fit.get(k) for k in KEEP_ASYMPTOTIC}
+                            | {"deepest": {k: doc["local"][name][-1][k]
+                                           for k in ("h", "exponent", "err")}}
+                            for name, fit in doc["asymptotic"].items()}}
+
+
+def deep_part(cache: Cache | None) -> dict:
+    start = time.perf_counter()
+    grid = deep_studies(ASYMPTOTIC_P, H_MAX, cache=cache).values()
+    reduced = deep_studies((REDUCED_DEEP["p"],), REDUCED_DEEP["h_max"], cache=cache)
+    return {"deep": {
+        "made_by": "python tests/golden/make_exponents.py --part deep",
+        "made_on": datetime.date.today().isoformat(), "code_version": code_version(),
+        "wall_s": time.perf_counter() - start,
+        "grid": [_deep_entry(d) for d in grid],
+        "reduced": _deep_entry(reduced[REDUCED_DEEP["p"]])}}
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--part", choices=("all", "fits", "asymptotic"), default="all")
+    parser.add_argument("--part", choices=("all", "fits", "asymptotic", "deep"), default="all")
     parser.add_argument("--N", type=int, default=100000, help="depth of the asymptotic studies")
     parser.add_argument("--no-cache", action="store_true")
     args = parser.parse_args(argv)
@@ -81,6 +107,8 @@ def main(argv=None) -> None:
                               "code_version": code_version()}
     if args.part in ("all", "asymptotic"):
         doc |= asymptotic_part(args.N, None if args.no_cache else Cache())
+    if args.part in ("all", "deep"):
+        doc |= deep_part(None if args.no_cache else Cache())
     write_text(PATH, json.dumps(doc, indent=1) + "\n")
     print(f"wrote {PATH}", file=sys.stderr)
 

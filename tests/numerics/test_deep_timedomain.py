@@ -24,7 +24,7 @@ V = 1e-7
 def time_domain(p: float, v_i: float, dt_factor: float) -> list[dict]:
     """Per recorded grain: A_max, v_max (per unit v_i) and T_max (rise_1pct), in time."""
     scene = Scene(p=p, v_i=v_i, N=2400, integrator="pefrl", record=RECORD)
-    from numerics.plan import make_plan
+    from numerics.planner import make_plan
 
     plan = make_plan(scene)
     traj = simulate(make_plan(dataclasses.replace(scene, dt=plan.dt * dt_factor)))

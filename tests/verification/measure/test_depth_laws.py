@@ -30,3 +30,19 @@ def test_leading_pulse_laws_agree_with_the_depth_study(p):
         row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
         out = compare(laws[name], [row])
         assert out["verdict"] == "agrees", (obs, out["worst"])
+
+
+@settings(max_examples=4)  # ~5-10 s each: the deep propagator to h = 1e12
+@given(p=P)
+def test_leading_pulse_laws_agree_with_the_deep_propagator(p):
+    """The same property as h -> infinity from the deep propagator (linear limit, h = 10 ..
+    1e12, w fitted freely): a test of the laws, not of one chain length."""
+    from verification.measure.deep import deep_study
+
+    doc = deep_study(float(p))
+    laws = SETS["leading-pulse"]()
+    for obs, name in OBSERVABLE_EXPONENTS.items():
+        fit = doc["asymptotic"][obs]
+        row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
+        out = compare(laws[name], [row])
+        assert out["verdict"] == "agrees", (obs, out["worst"])
