@@ -33,9 +33,8 @@ def main() -> None:
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
 
-    from verification.measure.depth import study
-
     from numerics.deep_study import deep_series
+    from verification.measure.depth import study
 
     times, deeps = [], []
     for _ in range(args.repeats):
