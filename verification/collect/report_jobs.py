@@ -32,17 +32,21 @@ def definitions() -> dict:
 
 
 def exponent_formulas() -> dict:
-    """The six exponents (paper's, lattice dispersion) as LaTeX, and curves over p for Fig. 3."""
+    """The six exponents of each theory set as LaTeX, curves over p for Fig. 3, the headline
+    (theory/headline.py) and the leading-pulse Derivation's steps as LaTeX."""
     import sympy as sp
 
     from theory.exponents import OBSERVABLE_EXPONENTS, SETS, numeric
+    from theory.headline import to_json as headline_json
+    from theory.leading_pulse import derivation as leading_pulse_derivation
 
     latex = {which: {k: sp.latex(v) for k, v in fn().items()} for which, fn in SETS.items()}
     ps = np.linspace(1.0, 6.0, THEORY_CURVE_POINTS)
     curves = {obs: {which: [float(numeric(obs, which)(float(q))) for q in ps] for which in SETS}
               for obs in OBSERVABLE_EXPONENTS}
     return {"latex": latex, "observable_exponents": dict(OBSERVABLE_EXPONENTS),
-            "curve_p": ps.tolist(), "curves": curves}
+            "curve_p": ps.tolist(), "curves": curves, "headline": headline_json(),
+            "leading_pulse_derivation": leading_pulse_derivation().to_json()}
 
 
 def figure12_job(p: float, v_i: float, N: int) -> dict:
