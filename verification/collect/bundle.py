@@ -35,6 +35,7 @@ from verification.collect.report_jobs import (
     spectrum_job,
 )
 from verification.collect.stages import Progress, Stages, background
+from verification.decide.final import with_final
 from verification.decide.regimes import beyond, map_against_claims, regime_runs
 from verification.decide.verdicts import asymptotic_results, with_asymptotic
 from verification.measure.lammps_check import engine_key
@@ -225,7 +226,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         tick = lambda d, t: stages.tick("depth", d, t)  # noqa: E731
         depth = depth_document(doc["audit"], quick, pool, point_cache, tick)
         stages.timings["depth"] = [depth["wall_s"], depth["reused"] == depth["total"]]
-        doc = doc | {"audit": with_asymptotic(doc["audit"], depth["claims"])}
+        # one verdict per claim, after every study (verification/decide/final.py)
+        doc = doc | {"audit": with_final(with_asymptotic(doc["audit"], depth["claims"]))}
     finally:
         if executor is None:  # a caller's executor is the caller's to close
             pool.shutdown(wait=False, cancel_futures=True)

@@ -1,0 +1,65 @@
+"""One final verdict per claim (verification/decide/final.py): the rule, its regimes, counts."""
+
+import pytest
+
+from verification.decide.final import (
+    ASYMPTOTIC,
+    AT_DEPTH,
+    BOTH,
+    SEVERITY,
+    final_verdict,
+    with_final,
+)
+
+
+def _point(p, z):
+    return {"p": p, "observable": "A_max", "z": {"paper": z}}
+
+
+def _row(at_depth, asym=None, points=(), correction=None):
+    row = {"id": "c", "verdict": at_depth, "evidence": "ev", "correction": correction}
+    if asym:
+        row["asymptotic"] = {"verdict": asym, "points": list(points), "evidence": "as h"}
+    return row
+
+
+def test_no_asymptotic_verdict_keeps_the_paper_depth_one():
+    f = final_verdict(_row("holds-with-correction"))
+    assert (f["verdict"], f["rests_on"]) == ("holds-with-correction", AT_DEPTH)
+
+
+def test_undecided_at_depth_takes_the_asymptotic_verdict():
+    f = final_verdict(_row("needs-numerics", "holds"))
+    assert (f["verdict"], f["rests_on"]) == ("holds", ASYMPTOTIC)
+
+
+def test_undecided_asymptotic_keeps_the_paper_depth_one():
+    assert final_verdict(_row("fails", "needs-numerics"))["rests_on"] == AT_DEPTH
+
+
+@pytest.mark.parametrize("a", SEVERITY)
+@pytest.mark.parametrize("b", SEVERITY)
+def test_the_more_severe_wins_and_says_which(a, b):
+    f = final_verdict(_row(a, b, [_point(1.5, 0.0)]))
+    assert f["verdict"] == max(a, b, key=SEVERITY.index)
+    want = BOTH if a == b else AT_DEPTH if f["verdict"] == a else ASYMPTOTIC
+    assert f["rests_on"] == want
+
+
+def test_regime_limited_names_the_p_where_the_law_agrees():
+    pts = [_point(1.5, 0.5), _point(3.0, 9.0), _point(6.0, 1.0)]
+    f = final_verdict(_row("holds", "regime-limited", pts))
+    assert f["verdict"] == "regime-limited"
+    assert "p = 1.5, 6 only" in f["regime"]
+
+
+def test_regime_limited_at_depth_names_the_checks_regime():
+    f = final_verdict(_row("regime-limited", "holds", [_point(1.5, 0.0)], "p in [1, 3) only"))
+    assert f["regime"] == "p in [1, 3) only" and f["rests_on"] == AT_DEPTH
+
+
+def test_counts_are_of_the_final_verdicts():
+    doc = with_final({"claims": [_row("holds", "fails", [_point(2, 9)]), _row("holds")]})
+    assert doc["summary"]["fails"] == 1 and doc["summary"]["holds"] == 1
+    assert doc["summary_at_depth"]["holds"] == 2
+    assert all("final" in r for r in doc["claims"])

@@ -1,0 +1,76 @@
+"""One final verdict per claim, computed after every study: the verdict at the paper's depth
+(symbolic checks and simulations of its chain) combined with the verdict as h -> infinity
+(the depth study, verification/decide/verdicts.py ``asymptotic_answer``).
+
+The rule (``RULE``, printed in the report): a claim with no asymptotic verdict, or an undecided
+one, keeps its verdict at the paper's depth; one undecided at the paper's depth takes the
+asymptotic verdict; otherwise the final verdict is the more severe of the two in ``SEVERITY``
+(the paper's laws are statements as h -> infinity, and a defect found at either depth stays a
+defect).  ``rests_on`` says which verdict decided it.  A ``regime-limited`` final verdict always
+names its regime: the p where the paper's law agrees as h -> infinity, or the regime the
+symbolic check states in its correction.
+"""
+
+from __future__ import annotations
+
+from theory.verdict import VERDICTS, Z_BUDGET
+
+UNDECIDED = ("needs-numerics",)
+# from least to most severe; not-checkable claims have no asymptotic verdict
+SEVERITY = ("holds", "holds-with-tension", "holds-with-correction", "invalid-derivation",
+            "regime-limited", "fails")
+RULE = ("the verdict at the paper's depth where no depth study decides the claim; the "
+        "asymptotic verdict where the paper's depth leaves it undecided; else the more severe "
+        "of the two, in the order " + ", ".join(SEVERITY))
+AT_DEPTH, ASYMPTOTIC, BOTH = "the paper's depth", "h to infinity", "both depths"
+
+
+def _agreeing_p(answer: dict) -> list[float]:
+    """The p at which every point of the claim agrees with the paper's law as h -> oo."""
+    by_p: dict[float, bool] = {}
+    for pt in answer.get("points", []):
+        z = pt["z"]["paper"]
+        by_p[pt["p"]] = by_p.get(pt["p"], True) and abs(z) < Z_BUDGET
+    return sorted(p for p, ok in by_p.items() if ok)
+
+
+def regime_of(row: dict, verdict: str, rests_on: str) -> str | None:
+    """The regime a regime-limited verdict holds in, in words; None for other verdicts."""
+    if verdict != "regime-limited":
+        return None
+    answer = row.get("asymptotic") or {}
+    if rests_on != AT_DEPTH and answer.get("verdict") == "regime-limited":
+        ps = _agreeing_p(answer)
+        if ps:
+            return ("as h -> oo the paper's law agrees at p = "
+                    + ", ".join(f"{p:g}" for p in ps) + " only")
+        return "as h -> oo the claim holds at some of its points only: " + answer.get(
+            "summary", answer.get("evidence", ""))
+    return row.get("correction") or row.get("evidence") or None
+
+
+def final_verdict(row: dict) -> dict:
+    """{verdict, rests_on, regime, at_depth, asymptotic} of one claim row of the audit JSON."""
+    at_depth = row["verdict"]
+    asym = (row.get("asymptotic") or {}).get("verdict")
+    if asym is None or asym in UNDECIDED:
+        verdict, rests_on = at_depth, AT_DEPTH
+    elif at_depth in UNDECIDED or at_depth not in SEVERITY:
+        verdict, rests_on = asym, ASYMPTOTIC
+    else:
+        worse = max((at_depth, asym), key=SEVERITY.index)
+        verdict = worse
+        rests_on = BOTH if at_depth == asym else AT_DEPTH if worse == at_depth else ASYMPTOTIC
+    return {"verdict": verdict, "rests_on": rests_on,
+            "regime": regime_of(row, verdict, rests_on), "at_depth": at_depth,
+            "asymptotic": asym}
+
+
+def with_final(audit_doc: dict) -> dict:
+    """The audit JSON with each claim's ``final`` verdict, ``summary`` counting the final
+    verdicts, ``summary_at_depth`` the verdicts at the paper's depth, and the rule."""
+    rows = [r | {"final": final_verdict(r)} for r in audit_doc["claims"]]
+    at_depth = {v: sum(r["verdict"] == v for r in rows) for v in VERDICTS}
+    final = {v: sum(r["final"]["verdict"] == v for r in rows) for v in VERDICTS}
+    return audit_doc | {"claims": rows, "summary": final, "summary_at_depth": at_depth,
+                        "final_rule": RULE}
