@@ -20,12 +20,20 @@ def _where(ref: str) -> str:
     return f"eq. ({rest})" if kind == "eq" else rest.replace("-", " ")
 
 
+def _cite(ref: str) -> str:
+    """Where a claim is in the paper as the text cites it: [HJK eq. N] or the section."""
+    kind, _, rest = ref.partition(":")
+    return f"[HJK eq. {rest}]" if kind == "eq" else "the paper's " + rest.replace("-", " ")
+
+
 def _sentence(c: dict) -> str:
     """One sentence for a finding: the correction if there is one, else the evidence's start."""
     text = c["correction"] or c["evidence"]
     if len(text) > EVIDENCE_SENTENCE:
         cut = text[:EVIDENCE_SENTENCE]
-        text = cut[: cut.rfind("; ")] if "; " in cut else cut.rsplit(" ", 1)[0] + " ..."
+        ends = [i for i in range(len(cut)) if cut.startswith("; ", i)
+                and cut[:i].count("(") == cut[:i].count(")")]  # never inside parentheses
+        text = cut[: ends[-1]] if ends else cut.rsplit(" ", 1)[0] + " ..."
     return text
 
 
@@ -56,6 +64,14 @@ def _asymptotic(answer: dict | None) -> dict | None:
             "evidence": answer["evidence"], "summary": answer.get("summary", "")}
 
 
+def _final(c: dict) -> dict:
+    """The claim's final verdict (verification/decide/final.py); a bundle collected before
+    the final verdicts existed: the verdict at the paper's depth."""
+    return c.get("final") or {"verdict": c["verdict"], "rests_on": "the paper's depth",
+                              "regime": c.get("correction") if c["verdict"] == "regime-limited"
+                              else None}
+
+
 def claim_rows(bundle) -> list[dict]:
     """The claims with their quotes as LaTeX and their derivations, in the paper's order; a
     derivation several claims share is shown with the first and referenced by the others."""
@@ -64,15 +80,18 @@ def claim_rows(bundle) -> list[dict]:
         derivation = c["derivation"] or {}
         steps = derivation.get("steps", [])
         name = derivation.get("name")
-        detailed = c["verdict"] != "holds"
+        final = _final(c)
+        detailed = final["verdict"] != "holds"
         shared = shown.get(name) if name and detailed else None
         if name and detailed and shared is None:
             shown[name] = i
         steps = [] if shared else steps
         math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
         rows.append({
-            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
-            "color": VERDICT_COLORS[c["verdict"]], "math": math,
+            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "cite": _cite(c["paper_ref"]),
+            "verdict": final["verdict"], "color": VERDICT_COLORS[final["verdict"]],
+            "at_depth": c["verdict"], "at_depth_color": VERDICT_COLORS[c["verdict"]],
+            "rests_on": final["rests_on"], "regime": final["regime"], "math": math,
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
             "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))

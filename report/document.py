@@ -7,6 +7,7 @@ and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pd
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import pathlib
@@ -18,11 +19,12 @@ from dataclasses import dataclass, field
 
 from report import depth as D
 from report import figures as F
+from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
 from report.latex import Tex, escape, render
 from store.atomic_file import write_text
-from theory.verdict import LATEX_COLOURS
+from theory.verdict import LATEX_COLOURS, Z_AGREE, Z_BUDGET, Z_TENSION
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
@@ -95,6 +97,9 @@ def exponent_rows(bundle) -> list[dict]:
                      "theory": f["theory"], "paper_value": f["paper_value"],
                      "paper_err": f["paper_err"], "ours": ours.get("exponent"),
                      "stat": ours.get("stat_err"), "sys": ours.get("sys_err"),
+                     "total": (math.hypot(ours["stat_err"], ours["sys_err"])
+                               if ours.get("stat_err") is not None
+                               and ours.get("sys_err") is not None else None),
                      "z": ours.get("z"), "verdict": ours.get("verdict", "n/a"),
                      "claim_verdict": f["verdict"],
                      "numeric": bundle.numeric_results.get(f["claim"]),
@@ -274,9 +279,21 @@ def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
             for name, d in hankel["digits"].items()]
 
 
+def _steps(derivation: dict | None) -> list[dict]:
+    """A Derivation's JSON steps with their LaTeX marked as such."""
+    return [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
+            for s in (derivation or {}).get("steps", [])]
+
+
 def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times: dict) -> dict:
     claims = claim_rows(bundle)
+    depth_rows = D.asymptotic_rows(bundle.depth) if getattr(bundle, "depth", None) else []
     return {
+        "headline": S.headline(bundle), "worth": S.worth(depth_rows),
+        "combined": S.combined_test(depth_rows) if depth_rows else None,
+        "final_counts": S.counts(bundle), "final_rule": bundle.audit.get("final_rule"),
+        "lp_steps": _steps(bundle.exponents.get("leading_pulse_derivation")),
+        "z_budget": Z_BUDGET, "z_agree": Z_AGREE, "z_tension": Z_TENSION,
         "title": title, "subtitle": "" if title == DEFAULT_TITLE else DEFAULT_TITLE,
         "bundle": bundle, "claims": claims,
         "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
@@ -289,7 +306,7 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "derivations": holding_derivations(claims),
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
-        "depth_rows": D.asymptotic_rows(bundle.depth) if getattr(bundle, "depth", None) else [],
+        "depth_rows": depth_rows,
         "depth_changes": D.change_rows(bundle) if getattr(bundle, "depth", None) else [],
         "depth_found": D.synthesis(bundle) if getattr(bundle, "depth", None) else None,
         "counts": _verdict_counts(bundle), "total": len(claims),

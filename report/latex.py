@@ -28,7 +28,13 @@ UNICODE = {
     "≤": r"\ensuremath{\le}", "≥": r"\ensuremath{\ge}", "≈": r"\ensuremath{\approx}",
     "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
     "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
+    "→": r"\ensuremath{\to}", "≪": r"\ensuremath{\ll}", "≫": r"\ensuremath{\gg}",
 }
+# ASCII notation in evidence and data ("h -> oo", "+-", "<=") as the sign it stands for
+ASCII_SIGNS = ((" -> oo", " → ∞"), ("->oo", "→∞"), (" -> ", " → "), ("+-", "±"),
+               ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
+# a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
+E_NUMBER = re.compile(r"(\d(?:\.\d+)?)E(?:\+|(-)\{\})0*(\d+)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
 # textcomp (each compiled with pdflatex); the rest of Unicode is written as [U+XXXX]
 NOT_SET_UP = {0xAD, 0x126, 0x127, 0x138, 0x13F, 0x140, 0x149, 0x166, 0x167, 0x17F}
@@ -75,7 +81,11 @@ def escape(value) -> Tex:
     if value is None:
         return Tex("")
     text = number(value) if isinstance(value, float) else str(value)
+    for ascii_sign, sign in ASCII_SIGNS:
+        text = text.replace(ascii_sign, sign)
     out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
+    out = E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
+                       out)
     return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
 
 
@@ -96,7 +106,8 @@ def fixed(x, decimals: int = 4) -> str:
     """A float with fixed decimals (exponents, errors), "n/a" when missing or not finite."""
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "n/a"
-    return f"{x:.{decimals}f}"
+    out = f"{x:.{decimals}f}"
+    return out.lstrip("-") if float(out) == 0 else out  # no "-0.0000"
 
 
 def texttt(value) -> Tex:

@@ -54,6 +54,7 @@ def _arm_entry(law: sp.Expr, paper: sp.Expr, span: tuple) -> dict:
     zeros = sorted({z for z in sp.solve(delta, M.p) if z.is_real
                     and span[0] <= z <= span[1]}) if delta != 0 else []
     return {"lo": span[0], "hi": span[1], "law": sp.factor(law), "delta": delta,
+            "at_lo": sp.simplify(law.subs(M.p, span[0])),
             "max": size, "at": where, "zeros": zeros,
             "precision": size / (Z_AGREE + Z_TENSION)}
 
@@ -85,7 +86,8 @@ def to_json() -> dict:
     for name, entry in headline().items():
         out[name] = {"paper": to_latex(entry["paper"]), "arms": [
             {"lo": float(a["lo"]), "hi": float(a["hi"]), "law": sp.latex(a["law"]),
-             "delta": sp.latex(a["delta"]), "max": float(a["max"]), "at": float(a["at"]),
+             "delta": sp.latex(a["delta"]), "at_lo": sp.latex(a["at_lo"]),
+             "max": float(a["max"]), "at": float(a["at"]),
              "at_latex": sp.latex(a["at"]), "zeros": [float(z) for z in a["zeros"]],
              "precision": float(a["precision"])} for a in entry["arms"]]}
     return {"observables": out, "same_delta": same_delta_below_3(),

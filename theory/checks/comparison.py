@@ -8,7 +8,7 @@ import sympy as sp
 from theory import model as M
 from theory.derivation import vanishes
 from theory.dimensions import DimensionError, check_relation, dimension_of, format_dimension
-from theory.latex import register, to_latex
+from theory.latex import register, symbol_names, to_latex
 
 SHORT_OPS = 30  # factor a rational function of p for the evidence only when it is this small
 
@@ -29,6 +29,12 @@ def fmt(e) -> str:
     only_p = e.free_symbols <= {M.p}
     e = sp.factor(e) if only_p and e.is_rational_function() and sp.count_ops(e) < SHORT_OPS else e
     return register(sp.sstr(e), to_latex(e))
+
+
+def formula(text: str, *sides) -> str:
+    """``text`` in evidence typeset as sympy's LaTeX of ``sides`` joined by "=" (an equation
+    written in words in the evidence, its formula rendered by sympy)."""
+    return register(text, " = ".join(sp.latex(e, symbol_names=symbol_names(e)) for e in sides))
 
 
 def power(base: str, e) -> str:

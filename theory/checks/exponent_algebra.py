@@ -54,7 +54,7 @@ def _domain(asserted, name):
 
 def _elsewhere(asserted: sp.Expr, name: str) -> str:
     """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
-    return "; ".join(f"p in {interval(region)}: {power('h', expr)}"
+    return "; ".join(f"for p in {interval(region)} lattice dispersion gives {power('h', expr)}"
                      for expr, region in pieces(lattice_dispersion_exponents()[name])
                      if not region.is_empty and not same(expr, asserted))
 
@@ -100,8 +100,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
           f"lattice-dispersion re-derivation agrees on p in {interval(domain)}")
     corr = None if domain == M.P_DOMAIN else (
-        f"re-derived (lattice dispersion) for p in {interval(domain)} only; "
-        f"{_elsewhere(asserted, name)}")
+        f"the lattice-dispersion formula equals the paper's for p in {interval(domain)} only "
+        f"(whether either holds as h -> oo is the depth study's); {_elsewhere(asserted, name)}")
     return verdict(c, outcome, ev, corr, ("solve a linear system", "power counting"),
                    request=request, derivation=exponent_story(name, claims),
                    finding=None if beta_ok else "exponent-algebra")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import dims, fmt, same
+from theory.checks.comparison import dims, fmt, formula, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, limit_positive, simplify_positive, vanishes
 from theory.linearization import (
@@ -21,6 +21,11 @@ from theory.verdict import decide
 n = M.n
 
 
+# symbols the corrections' formulas name (typeset by sympy, theory/checks/comparison.formula)
+_DELTA, _Z_N, _Z_REST = sp.symbols("delta z_n z_n^{rest}")
+_MU_PREV, _MU_N, _MU_0 = sp.symbols("mu_{n-1} mu_n mu_0")
+
+
 @check("eq1")
 def _eq1(c, claims):
     ok, how = vanishes(c.asserted["rhs"] - M.equation_of_motion())
@@ -30,9 +35,13 @@ def _eq1(c, claims):
     d = Derivation.single("equation of motion", "differentiate", ["V"], M.equation_of_motion(),
                           "m z_n'' = -dV/dz_n")
     return verdict(c, outcome, f"-dV/dz_n of V = sum eta delta^(p+1)/(p+1) - m g z minus eq. 1: "
-                   f"{how}; (-1)^(3/2) = {sp.sstr((-1) ** M.HERTZ_P)}, so the law needs "
+                   f"{how}; " + formula(f"(-1)^(3/2) = {sp.sstr((-1) ** M.HERTZ_P)}",
+                                        sp.Pow(-1, M.HERTZ_P, evaluate=False),
+                                        (-1) ** M.HERTZ_P) + ", so the law needs "
                    "delta >= 0",
-                   "contact force eta*max(delta, 0)^p: no tension when grains separate (p = 3/2)"
+                   "contact force " + formula("eta*max(delta, 0)^p",
+                                              M.eta * sp.Max(_DELTA, 0) ** M.p)
+                   + ": no tension when grains separate (p = 3/2)"
                    if ok and not real_at_hertz else None,
                    ("differentiate", "compare"), dims(M.m * M.z_ddot, c.asserted["rhs"]),
                    derivation=d)
@@ -60,7 +69,8 @@ def _eq2(c, claims):
     ev = (f"psi_n - psi_(n-1) at rest, free top, contact n below grain n: {fmt(r_free)}; "
           f"with the loads of eq. 3 (fixed top z_0 = 0 pressing with m g): {fmt(r_eq3)}")
     corr = None if ok_free else ("sum over l = 1..n-1 (overlaps of the contacts above grain n); "
-                                 "psi_n = z_n - z_n(rest)")
+                                 + formula("psi_n = z_n - z_n(rest)", M.psi_n,
+                                           _Z_N - _Z_REST))
     return verdict(c, decide(ok_free, corrected=ok_fix), ev, corr, ("equilibrium", "substitute"),
                    dims(M.z(n), psi), derivation=free,
                    finding=None if ok_free else "contact-indexing")
@@ -94,8 +104,10 @@ def _eq3(c, claims):
     ev = (f"first-order expansion of eq. 1 minus eq. 3, free top: {how_free}; with the loads of "
           f"eq. 3 (bond above grain n carries n m g): {'zero' if ok_eq3 else 'nonzero'}; "
           f"free-top/eq.-3 force constant of the bond above grain n -> {ratio} as n -> oo")
-    corr = None if ok_free else ("free top: m psi_n'' = -mu_(n-1)(psi_n - psi_(n-1)) + "
-                                 "mu_n(psi_(n+1) - psi_n), mu_0 = 0")
+    corr = None if ok_free else ("free top: " + formula(
+        "m psi_n'' = -mu_(n-1)(psi_n - psi_(n-1)) + mu_n(psi_(n+1) - psi_n)",
+        M.m * M.psi_ddot, -_MU_PREV * (M.psi_n - M.psi_prev)
+        + _MU_N * (M.psi_next - M.psi_n)) + ", " + formula("mu_0 = 0", _MU_0, 0))
     return verdict(c, decide(ok_free, corrected=ok_eq3 and ratio == 1), ev, corr,
                    ("substitute", "expand to first order", "limit"),
                    dims(M.m * M.psi_ddot, c.asserted["rhs"]),
