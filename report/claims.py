@@ -6,7 +6,17 @@ Selection and layout only: every verdict, evidence and derivation comes from the
 
 from __future__ import annotations
 
-from report.latex import Tex, escape, first_clauses, is_math, paper_math, paper_text, parts_tex
+import re
+
+from report.latex import (
+    Tex,
+    first_clauses,
+    is_math,
+    paper_math,
+    paper_text,
+    parts_tex,
+    prose,
+)
 from theory.verdict import LATEX_COLOURS
 
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
@@ -21,9 +31,13 @@ def _where(ref: str) -> str:
 
 
 def _cite(ref: str) -> str:
-    """Where a claim is in the paper as the text cites it: [HJK eq. N] or the section."""
+    """Where a claim is in the paper as the text cites it: [HJK eq. N], or its text there."""
     kind, _, rest = ref.partition(":")
-    return f"[HJK eq. {rest}]" if kind == "eq" else "the paper's " + rest.replace("-", " ")
+    if kind == "eq":
+        return f"[HJK eq. {rest}]"
+    where = re.sub(r"eq(\d+)", r"eq. \1", rest.replace("-", " "))
+    return f"the paper's {where}" if where in ("abstract", "introduction", "conclusion") else (
+        f"the paper's text, {where}")
 
 
 def _sentence(c: dict) -> str:
@@ -53,7 +67,7 @@ def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
 def _tex_or_text(c: dict, key: str) -> Tex:
     """Evidence or correction with its formulas typeset (theory/latex.markup's parts)."""
     parts = c.get(f"{key}_parts")
-    return parts_tex(parts) if parts else escape(c.get(key) or "")
+    return parts_tex(parts) if parts else prose(c.get(key) or "")
 
 
 def _asymptotic(answer: dict | None) -> dict | None:
@@ -61,7 +75,7 @@ def _asymptotic(answer: dict | None) -> dict | None:
     if not answer:
         return None
     return {"verdict": answer["verdict"], "color": VERDICT_COLORS[answer["verdict"]],
-            "evidence": answer["evidence"], "summary": answer.get("summary", "")}
+            "evidence": prose(answer["evidence"]), "summary": prose(answer.get("summary", ""))}
 
 
 def _final(c: dict) -> dict:
@@ -91,9 +105,12 @@ def claim_rows(bundle) -> list[dict]:
             "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "cite": _cite(c["paper_ref"]),
             "verdict": final["verdict"], "color": VERDICT_COLORS[final["verdict"]],
             "at_depth": c["verdict"], "at_depth_color": VERDICT_COLORS[c["verdict"]],
-            "rests_on": final["rests_on"], "regime": final["regime"], "math": math,
+            "rests_on": final["rests_on"], "math": math,
+            "regime": (_tex_or_text(c, "correction") if final["regime"] and
+                       final["regime"] == c["correction"] else prose(final["regime"] or "")),
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
+            "asserted": _lines([(a["key"].replace("_", " "), Tex(a["latex"]))
+                                for a in c["asserted"]]),
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],

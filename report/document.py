@@ -166,13 +166,23 @@ def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple
         return [], bundle.precision["skipped"] + "."
     data = _work_precision_csv(bundle.precision, folder)
     figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
+             "title": _study_title(p.stem.removeprefix("work_precision_")),
              "csv": data.get(p.stem, ""),
              "best": _best_per_method(bundle.precision, p.stem.removeprefix("work_precision_"))}
             for p in map(pathlib.Path, written) if p.suffix == ".pdf"]
     note = ("" if not bundle.precision.get("quick") else
-            "These diagrams come from the quick study (granaudit precision --quick); run "
-            "granaudit precision once and the report shows the full study.")
+            "the quick study (granaudit precision --quick); after granaudit precision the "
+            "report shows the full study")
     return figs, note
+
+
+def _study_title(name: str) -> str:
+    """A study scene's name in words (verification/precision/integrator_study.py SCENES)."""
+    from verification.precision.integrator_study import SCENES
+
+    words = {s.name: s.why for s in SCENES} | {
+        "evaluators": "the Hankel evaluators", "linear": "linear against nonlinear model"}
+    return words.get(name, name.replace("_", " "))
 
 
 def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
@@ -223,13 +233,27 @@ def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
     if undecided and not bundle.settings["quick"]:
         out.append(f"Claims left undecided: {', '.join(undecided)}.")
     if wp_note:
-        out.append(wp_note)
-    vis = sorted({r["scene"]["v_i"] for r in bundle.sweep})
-    out.append(f"The regime map covers v_i = {', '.join(f'{v:g}' for v in vis)} only: the "
-               "impulses the paper's claims need.")
+        out.append("The work-precision diagrams come from " + wp_note + ".")
+    out.append(_impulse_range(bundle))
     out.append("The paper's own data are not available: its figures are compared through the "
                "numbers quoted in its text, not point by point.")
     return out
+
+
+def _impulse_range(bundle) -> str:
+    """Which impulses the regime map shows (those swept over p) and which only the scan at
+    one p reaches."""
+    ps: dict[float, set] = {}
+    for r in bundle.sweep:
+        ps.setdefault(r["scene"]["v_i"], set()).add(r["scene"]["p"])
+    mapped = sorted(v for v, p in ps.items() if len(p) > 1)
+    scan = sorted(v for v, p in ps.items() if len(p) == 1)
+    text = (f"The regime map covers v_i = {', '.join(f'{v:g}' for v in mapped)}, the impulses "
+            "swept over p")
+    if scan:
+        text += (f"; v_i = {', '.join(f'{v:g}' for v in scan)} enter only the impulse scan at "
+                 f"p = {', '.join(f'{p:g}' for p in sorted(set().union(*(ps[v] for v in scan))))}")
+    return text + "."
 
 
 def _verdict_counts(bundle) -> list[tuple[str, int, str]]:

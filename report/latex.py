@@ -31,10 +31,11 @@ UNICODE = {
     "→": r"\ensuremath{\to}", "≪": r"\ensuremath{\ll}", "≫": r"\ensuremath{\gg}",
 }
 # ASCII notation in evidence and data ("h -> oo", "+-", "<=") as the sign it stands for
-ASCII_SIGNS = ((" -> oo", " → ∞"), ("->oo", "→∞"), (" -> ", " → "), ("+-", "±"),
+ASCII_SIGNS = ((" -> oo", " → ∞"), ("->oo", "→∞"), (", oo)", ", ∞)"), (" -> ", " → "),
+               ("+-", "±"),
                ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
-E_NUMBER = re.compile(r"(\d(?:\.\d+)?)E(?:\+|(-)\{\})0*(\d+)")
+E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
 # textcomp (each compiled with pdflatex); the rest of Unicode is written as [U+XXXX]
 NOT_SET_UP = {0xAD, 0x126, 0x127, 0x138, 0x13F, 0x140, 0x149, 0x166, 0x167, 0x17F}
@@ -81,12 +82,21 @@ def escape(value) -> Tex:
     if value is None:
         return Tex("")
     text = number(value) if isinstance(value, float) else str(value)
+    out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
+    return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
+
+
+def prose(value) -> Tex:
+    """Evidence or other prose from data as LaTeX: ``escape`` (which keeps every character),
+    after the ASCII notation of the checks ("h -> oo", "+-", "<=") is turned into the signs
+    it stands for, and with numbers in E notation typeset as powers of ten."""
+    if isinstance(value, Tex) or value is None:
+        return escape(value)
+    text = number(value) if isinstance(value, float) else str(value)
     for ascii_sign, sign in ASCII_SIGNS:
         text = text.replace(ascii_sign, sign)
-    out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
-    out = E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
-                       out)
-    return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
+    return Tex(E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
+                            escape(text)))
 
 
 def _spaces(run: str) -> str:
@@ -129,7 +139,7 @@ def environment() -> jinja2.Environment:
         trim_blocks=True, lstrip_blocks=True, autoescape=False,
         finalize=_finalize, undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
     )
-    env.filters.update(e=escape, tex=Tex, number=number, fixed=fixed, tt=texttt)
+    env.filters.update(e=escape, tex=Tex, number=number, fixed=fixed, tt=texttt, prose=prose)
     return env
 
 
@@ -173,7 +183,7 @@ def paper_text(quote: str) -> Tex:
 
 def parts_tex(parts: list) -> Tex:
     """Evidence split by theory/latex.markup as LaTeX: text escaped, formulas as inline math."""
-    return Tex("".join(f"${chunk}$" if kind == "math" else escape(chunk)
+    return Tex("".join(f"${chunk}$" if kind == "math" else prose(chunk)
                        for kind, chunk in parts))
 
 

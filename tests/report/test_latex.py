@@ -124,3 +124,18 @@ def test_evidence_parts_escape_text_and_keep_math():
     tex = parts_tex(parts)
     assert r"\input{x}" not in tex and r"$\frac{1}{p}$" in tex
     assert "third" not in first_clauses(parts, 12) and "a " in first_clauses(parts, 12)
+
+
+def test_prose_typesets_the_checks_ascii_notation():
+    from report.latex import prose
+
+    out = prose("X_inf -> oo: 0.1 +- 0.02, |z| <= 3, eta = 1.0342E+8, p in [3, oo)")
+    for ascii_sign in ("->", "+-", "<=", "E+8", "oo"):
+        assert ascii_sign not in out
+    assert r"\pm" in out and r"\le" in out and r"\times 10^{8}" in out and r"\infty" in out
+
+
+def test_fixed_never_prints_a_negative_zero():
+    from report.latex import fixed
+
+    assert fixed(-0.00001) == "0.0000" and fixed(-0.5, 1) == "-0.5"

@@ -47,4 +47,4 @@ def _no_soliton(c, claims):
                        "a horizontal chain (g = 0, no precompression) must carry a "
                        "solitary wave of constant speed and shape, its speed growing with its "
                        "amplitude as in Nesterenko's theory, while the vertical chain's pulse "
-                       "spreads; decided by simulating both (harness)")
+                       "spreads; decided by simulating both")

@@ -13,7 +13,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, interval, power, same
+from theory.checks.comparison import fmt, formula, interval, power, same
 from theory.checks.registry import check, verdict
 from theory.continuum import continuum_limit
 from theory.derivation import Derivation, exponent_of, vanishes
@@ -161,8 +161,12 @@ def _eq14(c, claims):
                           sp.exp(coeff * M.phi), "the factor phi enters by: exp(i phi) for a phase")
     return verdict(c, "not-checkable" if phase_ok else "holds-with-correction",
                    "ansatz; the phase difference phi enters as "
-                   f"exp({sp.sstr(coeff)}*phi), {kind}",
-                   None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",),
+                   + formula(f"exp({sp.sstr(coeff)}*phi)", sp.exp(coeff * M.phi,
+                                                                   evaluate=False))
+                   + f", {kind}",
+                   None if phase_ok else formula(
+                       "exp(i k h - i omega t + i phi)",
+                       sp.exp(sp.I * (M.k * M.h - M.omega * M.t + M.phi))), ("compare",),
                    derivation=d)
 
 

@@ -24,6 +24,7 @@ n = M.n
 # symbols the corrections' formulas name (typeset by sympy, theory/checks/comparison.formula)
 _DELTA, _Z_N, _Z_REST = sp.symbols("delta z_n z_n^{rest}")
 _MU_PREV, _MU_N, _MU_0 = sp.symbols("mu_{n-1} mu_n mu_0")
+_BOND = formula("psi_n - psi_(n-1)", M.psi_n - M.psi_prev)  # the overlap change of a bond
 
 
 @check("eq1")
@@ -66,7 +67,7 @@ def _eq2(c, claims):
                         lambda e: sp.Sum(e.function, (e.limits[0][0], 1, e.limits[0][2] - 1)))
     r_fix = change_of_variable(fixed, "free-top").result
     ok_free, ok_eq3, ok_fix = (vanishes(r)[0] for r in (r_free, r_eq3, r_fix))
-    ev = (f"psi_n - psi_(n-1) at rest, free top, contact n below grain n: {fmt(r_free)}; "
+    ev = (_BOND + f" at rest, free top, contact n below grain n: {fmt(r_free)}; "
           f"with the loads of eq. 3 (fixed top z_0 = 0 pressing with m g): {fmt(r_eq3)}")
     corr = None if ok_free else ("sum over l = 1..n-1 (overlaps of the contacts above grain n); "
                                  + formula("psi_n = z_n - z_n(rest)", M.psi_n,
@@ -84,7 +85,7 @@ def _change_exact(c, claims):
     outcome = decide(exact) if exact else ("regime-limited" if regime else "fails")
     return verdict(c, outcome, f"d^2(eta delta^p)/d delta^2 = 0 only for p in {linear_for}; "
                    "otherwise linear only to first order in the strains under eq. 4",
-                   "linear after expansion to first order in psi_n - psi_(n-1) (eq. 4)",
+                   "linear after expansion to first order in " + _BOND + " (eq. 4)",
                    ("differentiate", "expand to first order"))
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import dims, fmt, same
+from theory.checks.comparison import dims, fmt, formula, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation
 from theory.exponents import exponent as _exp
@@ -58,7 +58,8 @@ def _units_g(c, claims):
     gr = gravity(c.asserted)
     lo, hi = gr["normal_g_range"]
     local = not matched and lo <= gr["g_implied_SI"] <= hi
-    ev = "; ".join(f"g = {float(r['g_SI']):g} m/s^2: sqrt(L/g) = {float(r['time_s']):.6e} s "
+    unit = formula("sqrt(L/g)", sp.sqrt(sp.Symbol("L") / M.g))
+    ev = "; ".join(f"g = {float(r['g_SI']):g} m/s^2: {unit} = {float(r['time_s']):.6e} s "
                    f"{'rounds' if r['rounds'] else 'does not round'} to the printed "
                    f"{float(c.asserted['time_s']):.4e} s (g = {sp.N(r['g_program'], 7)} in "
                    "these units)" for r in readings)
@@ -69,7 +70,7 @@ def _units_g(c, claims):
     d = Derivation("time unit for g = 1")
     for r in readings:
         d.add("unit conversion", ["text:units-g"], sp.Eq(sp.Symbol("t_0"), sp.N(r["time_s"], 7)),
-              f"sqrt(L/g) for g = {sp.N(r['g_SI'], 6)} m/s^2")
+              f"{unit} for g = {sp.N(r['g_SI'], 6)} m/s^2")
     return verdict(c, decide(bool(matched), corrected=local), ev,
                    None if matched or not local else
                    f"g = 1 holds for local g = {sp.N(gr['g_implied_SI'], 5)} m/s^2 only",
@@ -146,7 +147,8 @@ def _fit(c, claims):
     return verdict(c, "needs-numerics", f"theory at p=3/2: {fmt(theory)} = "
                    f"{sp.N(theory, 4)}, paper's fit {float(a['value']):.{digits}f}±"
                    f"{float(a['err']):.{digits}f}: z (paper's fit vs formula, paper's error) = "
-                   f"{sp.N(z, 3)}; the harness must reproduce the fit", rules=("statistics",),
+                   f"{sp.N(z, 3)}; the simulated chain must reproduce the fit",
+                   rules=("statistics",),
                    request=fit_request(a, claims["text:chain-length"].asserted["N"]))
 
 
@@ -192,7 +194,7 @@ def _fig3(c, claims, p_values, kind):
                    + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items())
                    + "; displacement: "
                    + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values())
-                   + "; decided by simulated sweeps over p (harness)",
+                   + "; decided by simulated sweeps over p",
                    rules=("compare",), request=req)
 
 
@@ -216,7 +218,7 @@ def _fig3_cause(c, claims):
                          scenes(claims, ps), theory="paper", cause=c.asserted["cause"])
     return verdict(c, "needs-numerics", "a deviation caused by nonlinearity must vanish as "
                    "v_i -> 0, where eq. 1 is linear to first order; decided by simulating the "
-                   "same p at a weak impulse (harness)", rules=("compare",), request=req)
+                   "same p at a weak impulse", rules=("compare",), request=req)
 
 
 def _smallest_fit(claims) -> PaperFit:
@@ -266,4 +268,4 @@ def _fig1(c, claims):
     return verdict(c, "needs-numerics", "the displacement is the time integral of the "
                    "velocity, so the leading displacement peak belongs to the leading velocity "
                    "pulse when A_max ~ v_max T_max along the chain; decided by the fitted "
-                   "exponents (harness)", rules=("integrate",), request=req, derivation=d)
+                   "exponents", rules=("integrate",), request=req, derivation=d)
