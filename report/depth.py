@@ -96,8 +96,10 @@ def asymptotic_rows(depth: dict) -> list[dict]:
 
 
 def change_rows(bundle) -> list[dict]:
-    """Each exponent claim: its verdict at the paper's depth and as h -> infinity."""
+    """Each exponent claim: its verdict at the paper's depth, as h -> infinity and the final
+    one (verification/decide/final.py)."""
     return [{"id": c["id"], "at_depth": c["verdict"], "asymptotic": c["asymptotic"]["verdict"],
+             "final": (c.get("final") or {}).get("verdict", c["verdict"]),
              "changed": c["verdict"] != c["asymptotic"]["verdict"],
              "evidence": c["asymptotic"]["evidence"]}
             for c in bundle.audit["claims"] if c.get("asymptotic")]

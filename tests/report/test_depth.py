@@ -51,8 +51,9 @@ def test_tables_and_synthesis_come_from_the_bundle(tmp_path, bundle):
     assert len(rows) == 2 * len(OBS)
     assert rows[-1]["z"]["paper"] == pytest.approx(-5.0)  # (-0.15 + 0.1) / 0.01
     changes = D.change_rows(bundle)
+    # a row without a final verdict (a bundle before final.py) shows the paper-depth one
     assert changes == [{"id": "eq10", "at_depth": "holds", "asymptotic": "regime-limited",
-                        "changed": True, "evidence": "ev"}]
+                        "final": "holds", "changed": True, "evidence": "ev"}]
     found = D.synthesis(bundle)
     assert found["coincidence"] == ["eq10"] and found["failed"] == {"3": "energy drift"}
     assert [r["observable"] for r in found["hertz"]] == list(OBS)

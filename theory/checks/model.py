@@ -42,7 +42,7 @@ def _eq1(c, claims):
                    "delta >= 0",
                    "contact force " + formula("eta*max(delta, 0)^p",
                                               M.eta * sp.Max(_DELTA, 0) ** M.p)
-                   + ": no tension when grains separate (p = 3/2)"
+                   + ": no pulling force when grains separate (p = 3/2)"
                    if ok and not real_at_hertz else None,
                    ("differentiate", "compare"), dims(M.m * M.z_ddot, c.asserted["rhs"]),
                    derivation=d)

@@ -64,7 +64,12 @@ def figure12_job(p: float, v_i: float, N: int) -> dict:
     rows = sorted({int(np.argmin(np.abs(traj.snapshot_t - t))) for t in want})
     peaks = {name: dict(zip(("h", "value"), obs.series(name, "first"), strict=True))
              for name in ("A_max", "v_max")}
-    return {"p": p, "v_i": v_i, "N": N, "grain": list(range(1, N + 1)),
+    from theory.exponents import numeric
+    from verification.measure.front import phase_velocity_from_front
+
+    front = phase_velocity_from_front(traj.snapshot_t, traj.snapshot_v,
+                                      float(numeric("phase_velocity")(p)), N)
+    return {"p": p, "v_i": v_i, "N": N, "grain": list(range(1, N + 1)), "front": front,
             "snapshot_t": traj.snapshot_t[rows], "snapshot_u": traj.snapshot_u[rows],
             "snapshot_v": traj.snapshot_v[rows], "peaks": peaks,
             "energy_drift_rel": traj.energy_drift_rel}

@@ -34,11 +34,25 @@ def _agreeing_p(answer: dict) -> list[float]:
     return sorted(p for p, ok in by_p.items() if ok)
 
 
+def _deviating_p(answer: dict) -> list[float]:
+    """The p at which the grain velocity deviates from the paper's law as h -> oo, more than
+    the displacement (the claim "at large p the deviation occurs especially in v")."""
+    z = {(pt["p"], pt["observable"]): abs(pt["z"]["paper"]) for pt in answer.get("points", [])}
+    ps = sorted({p for p, _ in z})
+    return [p for p in ps if z.get((p, "v_max"), 0.0) >= Z_BUDGET
+            and z.get((p, "v_max"), 0.0) > z.get((p, "A_max"), 0.0)]
+
+
 def regime_of(row: dict, verdict: str, rests_on: str) -> str | None:
     """The regime a regime-limited verdict holds in, in words; None for other verdicts."""
     if verdict != "regime-limited":
         return None
     answer = row.get("asymptotic") or {}
+    deviation = (row.get("request") or {}).get("kind") == "deviation-at-large-p"
+    if rests_on != AT_DEPTH and answer.get("verdict") == "regime-limited" and deviation:
+        ps = _deviating_p(answer)
+        return ("as h -> oo the grain velocity deviates (more than the displacement) at p = "
+                + (", ".join(f"{p:g}" for p in ps) or "none") + " only")
     if rests_on != AT_DEPTH and answer.get("verdict") == "regime-limited":
         ps = _agreeing_p(answer)
         if ps:

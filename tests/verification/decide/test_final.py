@@ -63,3 +63,13 @@ def test_counts_are_of_the_final_verdicts():
     assert doc["summary"]["fails"] == 1 and doc["summary"]["holds"] == 1
     assert doc["summary_at_depth"]["holds"] == 2
     assert all("final" in r for r in doc["claims"])
+
+
+def test_a_deviation_claims_regime_is_where_the_velocity_deviates():
+    pts = [{"p": 4.0, "observable": "v_max", "z": {"paper": 1.0}},
+           {"p": 4.0, "observable": "A_max", "z": {"paper": 0.5}},
+           {"p": 6.0, "observable": "v_max", "z": {"paper": 9.0}},
+           {"p": 6.0, "observable": "A_max", "z": {"paper": 0.5}}]
+    row = _row("holds", "regime-limited", pts) | {"request": {"kind": "deviation-at-large-p"}}
+    assert "deviates" in final_verdict(row)["regime"] and "p = 6 only" in final_verdict(row)[
+        "regime"]
