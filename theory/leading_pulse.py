@@ -111,31 +111,36 @@ def derivation() -> Derivation:
     d = Derivation("leading pulse with the excited spectrum")
     values = mode_chain().values
     r, weight = sturm_liouville_weight(eq6_coefficients(by_id()))
-    d.add("definition", ["eq6"], weight, f"(r u')' + zeta^2 w u = 0 with r = {r}: weight w")
+    d.add("definition", ["eq6"], weight, "the weight w of the Sturm-Liouville form of eq. 6")
     d.weight = weight
     xi, gam, nu = values["xi"], values["gamma"], values["nu"]
     d.top_power = d.add("limit", ["eq7"], sp.expand(xi - gam * nu),
-                        "power of h in h^xi J_{-nu}(theta h^gamma) as h -> 0 (DLMF 10.7.3)")
+                        "the power of h in the free-top mode as h -> 0 (DLMF 10.7.3)")
     u0 = d.add("limit", ["eq7"], top_value(values), "free-top value of the mode")
-    env = d.add("asymptotic expansion", ["eq7"], envelope(values), "DLMF 10.17.3")
+    env = d.add("asymptotic expansion", ["eq7"], envelope(values),
+              "the mode's envelope at large h (DLMF 10.17.3)")
     d.wkb_power = sp.expand(2 * xi - 2 * gam + 1)  # w E^2 dh/ds ~ h^(2 xi - 2 gamma + 1)
     norm = d.add("integrate", ["eq7"], norm_density(values, env, weight),
-                 "int w u u' dh = N(zeta) delta(zeta - zeta')")
+                 "the normalization density of the modes (weight w)")
     top = d.add("substitute", ["eq7"], simplify_positive(u0 / sp.sqrt(norm)),
                 "top value of the normalized mode")
     deep = simplify_positive(env / sp.sqrt(norm))
     d.top_spectral = exponent_of(top, M.zeta)
     v_spec = d.add("power counting", ["eq7"], exponent_of(simplify_positive(top * deep), M.zeta),
-                   "v spectrum at depth ~ u_hat(0) u_hat(h) ~ zeta^s (omega ~ zeta)")
+                   "the spectral exponent of the velocity at depth: top value times mode there")
     d.spectral = {"velocity": v_spec}
     d.spectral["displacement"] = sp.expand(d.spectral["velocity"] - 1)  # u = int v dt: / omega
-    d.amplitude = d.add("power counting", ["eq10"], exponent_of(deep, M.h), "WKB amplitude")
+    d.amplitude = d.add("power counting", ["eq10"], exponent_of(deep, M.h),
+                        "the WKB amplitude exponent")
     edge = band_edge()
-    d.alpha = d.add("power counting", ["eq3"], edge["alpha"], "omega_c^3 J(h) ~ 1 (Airy)")
+    d.alpha = d.add("power counting", ["eq3"], edge["alpha"],
+                    "the band edge's exponent: third-order dispersion has spread the pulse by "
+                    "one period there (Airy scaling)")
     d.growth, d.c_exponent = edge["growth"], edge["c_exponent"]
     d.peaks = {kind: d.add("integrate", ["eq10"],
                            band_limited_peak(d.amplitude, s, d.alpha),
-                           f"{kind} peak: h^a int_0^omega_c omega^s")
+                           f"the {kind} peak: WKB amplitude times the excited spectrum "
+                           "integrated up to the band edge")
                for kind, s in d.spectral.items()}
     d.corrections = corrections(d.growth, gam, d.alpha)
     return d
