@@ -114,7 +114,7 @@ def claim_rows(bundle) -> list[dict]:
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
-            "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
+            "rules": ", ".join(dict.fromkeys(c["rules"])), "dimensions": c["dimensions"],
             "sentence": _sentence(c), "detailed": detailed,
             "evidence_tex": _tex_or_text(c, "evidence"),
             "correction_tex": _tex_or_text(c, "correction"),

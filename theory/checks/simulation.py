@@ -188,12 +188,15 @@ def _fig3(c, claims, p_values, kind):
     req = NumericRequest(kind, tuple(c.asserted["observables"]), scenes(claims, p_values),
                          theory="paper", alternative="lattice-dispersion")
     differ = sorted({name for q in p_values for name in _names_differ(q)})
-    return verdict(c, "needs-numerics", "lattice dispersion differs from the paper in "
-                   f"{differ or 'none'} at these p; lattice-dispersion minus paper "
-                   "grain-velocity exponent: "
-                   + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items())
-                   + "; displacement: "
-                   + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values())
+    names = ", ".join(n.replace("_", " ") for n in differ)
+    gap = ("the lattice-dispersion exponents equal the paper's at every one of these p"
+           if not differ else f"lattice dispersion differs from the paper in the {names} "
+           "exponents at some of these p; lattice-dispersion minus paper grain-velocity "
+           "exponent: " + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}"
+                                    for q, d in diffs.items())
+           + "; displacement: "
+           + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values()))
+    return verdict(c, "needs-numerics", gap
                    + "; decided by simulated sweeps over p",
                    rules=("compare",), request=req)
 

@@ -110,8 +110,8 @@ def _fig3_fit(req: NumericRequest, results) -> dict:
         f" (z = {linear[(p, name)]:+.1f} at v_i = {LINEAR_VI:g})" if (p, name) in linear else
         f"{name} at p = {p:g}: z = {z:+.1f} (no run at v_i = {LINEAR_VI:g})"
         for p, name, z in bad)
-    words = ("every point in tension agrees at the linear impulse: the law holds, the paper's "
-             "impulse moves these exponents" if recovered else
+    words = ("every point beyond the claim's threshold agrees at the linear impulse: the law "
+             "holds, the paper's impulse moves these exponents" if recovered else
              "the deviation does not go away at the linear impulse")
     return {"holds": recovered, "verdict": "holds-with-tension" if recovered else "fails",
             "evidence": f"{words}; {ev}; {moved}"}
