@@ -318,6 +318,8 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "final_counts": S.counts(bundle), "final_rule": bundle.audit.get("final_rule"),
         "lp_steps": _steps(bundle.exponents.get("leading_pulse_derivation")),
         "z_budget": Z_BUDGET, "z_agree": Z_AGREE, "z_tension": Z_TENSION,
+        "obs_tex": {"A_max": Tex("$A_{max}$"), "v_max": Tex("$v_{max}$"),
+                    "T_max": Tex("$T_{max}$"), "N_lead": Tex("$N$")},
         "title": title, "subtitle": "" if title == DEFAULT_TITLE else DEFAULT_TITLE,
         "bundle": bundle, "claims": claims,
         "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
