@@ -111,7 +111,9 @@ def claim_rows(bundle) -> list[dict]:
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
             "asserted": _lines([(a["key"].replace("_", " "), Tex(a["latex"]))
                                 for a in c["asserted"]]),
-            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
+            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]),
+                           note=parts_tex(s["note_parts"]) if s.get("note_parts")
+                           else prose(s.get("note") or ""))
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
             "rules": ", ".join(dict.fromkeys(c["rules"])), "dimensions": c["dimensions"],

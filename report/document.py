@@ -22,7 +22,7 @@ from report import figures as F
 from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
-from report.latex import Tex, escape, render
+from report.latex import Tex, escape, parts_tex, prose, render
 from store.atomic_file import write_text
 from theory.verdict import LATEX_COLOURS, Z_AGREE, Z_BUDGET, Z_TENSION
 
@@ -233,7 +233,7 @@ def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
     if undecided and not bundle.settings["quick"]:
         out.append(f"Claims left undecided: {', '.join(undecided)}.")
     if wp_note:
-        out.append("The work-precision diagrams come from " + wp_note + ".")
+        out.append("The work-precision diagrams come from a quick study (Appendix B).")
     out.append(_impulse_range(bundle))
     out.append("The paper's own data are not available: its figures are compared through the "
                "numbers quoted in its text, not point by point.")
@@ -305,7 +305,9 @@ def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
 
 def _steps(derivation: dict | None) -> list[dict]:
     """A Derivation's JSON steps with their LaTeX marked as such."""
-    return [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
+    return [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]),
+                 note=parts_tex(s["note_parts"]) if s.get("note_parts")
+                 else prose(s.get("note") or ""))
             for s in (derivation or {}).get("steps", [])]
 
 

@@ -31,7 +31,8 @@ UNICODE = {
     "→": r"\ensuremath{\to}", "≪": r"\ensuremath{\ll}", "≫": r"\ensuremath{\gg}",
 }
 # ASCII notation in evidence and data ("h -> oo", "+-", "<=") as the sign it stands for
-ASCII_SIGNS = ((" -> oo", " → ∞"), ("->oo", "→∞"), (", oo)", ", ∞)"), (" -> ", " → "),
+ASCII_SIGNS = ((" -> oo", " → ∞"), (" -> infinity", " → ∞"), ("->oo", "→∞"), (", oo)", ", ∞)"),
+               (" -> ", " → "),
                ("+-", "±"),
                ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from theory.latex import to_latex
+from theory.latex import markup, to_latex
 
 RULES = (
     "definition", "substitute", "differentiate", "expand to first order", "equilibrium",
@@ -41,7 +41,7 @@ class Step:
     def to_json(self) -> dict:
         """The step with its output as LaTeX."""
         return {"rule": self.rule, "inputs": list(self.inputs), "latex": to_latex(self.output),
-                "note": self.note}
+                "note": self.note, "note_parts": markup(self.note)}
 
 
 @dataclass

@@ -10,7 +10,7 @@ import sympy as sp
 from theory import model as M
 from theory.asymptotics import asymptotic_mode, group_velocity, hankel_rule_error
 from theory.bessel import bessel_residual, eq6_coefficients, match_bessel, parse_cylinder
-from theory.checks.comparison import agree, argument_dims, dims, fmt, same
+from theory.checks.comparison import agree, argument_dims, dims, fmt, formula, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, exponent_of, simplify_positive, vanishes
 from theory.exponents import exponent
@@ -170,7 +170,8 @@ def _group(c, claims):
     lattice = simplify_positive(sp.diff(omega, K) / (omega / K))
     lattice_exact = same(lattice, 1)
     return verdict(c, decide(exact, regime=not lattice_exact), f"continuum: v_g/v_ph = "
-                   f"{fmt(g.ratio)}, d2omega/dk2 = {fmt(g.curvature)}; discrete chain (eq. 3): "
+                   f"{fmt(g.ratio)}, " + formula("d2omega/dk2", sp.Derivative(M.omega, (M.k, 2)))
+                   + f" = {fmt(g.curvature)}; discrete chain (eq. 3): "
                    "v_g/v_ph = "
                    f"{fmt(lattice)}",
                    "linear only for wavelengths >> grain spacing; lattice dispersion broadens "

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, power, same
+from theory.checks.comparison import fmt, formula, power, same
 from theory.checks.exponent_algebra import judged
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation, exponent_of
@@ -79,6 +79,7 @@ def _intro_mu(c, claims):
                           "exponent of mu_n")
     return verdict(c, decide(exact and half_ok, corrected=half_ok), f"linearized force constant "
                    f"~ {power('h', derived)}, asserted {power('h', c.asserted['mu_exponent'])}; "
-                   f"sqrt(mu) ~ {power('h', derived / 2)} = v_ph",
+                   + formula("sqrt(mu)", sp.sqrt(sp.Symbol("mu")))
+                   + f" ~ {power('h', derived / 2)} = v_ph",
                    None if exact else f"mu ~ {power('h', derived)}",
                    ("expand to first order", "power counting"), derivation=d)

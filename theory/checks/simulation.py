@@ -129,7 +129,9 @@ def _weak(c, claims):
     units = claims["text:units-g"].asserted
     v_si = sp.N(c.asserted["v_i"] * units["length_m"] / units["time_s"], 3)
     outcome = decide(weak) if weak else ("regime-limited" if decays else "fails")
-    return verdict(c, outcome, f"strain/overlap v/sqrt(p n g delta_n) at the top contact "
+    strain = formula("v/sqrt(p n g delta_n)", sp.Symbol("v") / sp.sqrt(
+        p * M.n * M.g * sp.Symbol("delta_n")))
+    return verdict(c, outcome, f"strain/overlap {strain} at the top contact "
                    f"(p=3/2): {imp['ratio_top']} {'<=' if weak else '>'} {WEAK_RATIO}; it falls "
                    f"as n^({imp['decay_exponent']}) below {WEAK_RATIO} for n > "
                    f"{imp['depth_below_threshold']}; v_i = {v_si} m/s",
