@@ -77,7 +77,8 @@ def _exponent_story(name: str, beta_rel, alpha_rel) -> Derivation:
     d.add("substitute", ["eq13", "eq14"], paper_exponents()[name],
           f"the {words} exponent as the paper derives it")
     d.add("dispersion relation", ["eq3"], lattice_dispersion_exponents()[name],
-          "the same exponent from the lattice dispersion of eq. 3 (theory/lattice_dispersion.py)")
+          "the same exponent from the lattice dispersion of eq. 3 (the auditor's derivation, "
+          "in the section on the leading pulse)")
     return d
 
 
