@@ -204,8 +204,8 @@ def _integrator_error(req: NumericRequest, precision: dict | None) -> dict:
     return {"holds": worst < smallest, "evidence": (
         f"Gear (4 values, corrector 1/6, 5/6, 1, 1/3) in the work-precision study: largest "
         f"exponent error {worst:.1e} at its coarsest step dt omega_max = {coarsest:.3g} "
-        f"(all {len({p[2] for p in points})} scenes of the work-precision study), against the paper's smallest "
-        f"quoted error {smallest:g}")}
+        f"(all {len({p[2] for p in points})} scenes of the work-precision study), against "
+        f"the paper's smallest quoted error {smallest:g}")}
 
 
 @functools.lru_cache(maxsize=4)
