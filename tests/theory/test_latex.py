@@ -26,9 +26,11 @@ def test_derivation_json_and_parts():
     d = Derivation("demo")
     d.add("definition", ["eq1"], M.p)
     d.add("differentiate", ["eq1"], M.p**2, "a note")
+    # each step's note also comes split into text and formulas (markup), for the report
     assert d.to_json() == {"name": "demo", "steps": [
-        {"rule": "definition", "inputs": ["eq1"], "latex": "p", "note": ""},
-        {"rule": "differentiate", "inputs": ["eq1"], "latex": "p^{2}", "note": "a note"}]}
+        {"rule": "definition", "inputs": ["eq1"], "latex": "p", "note": "", "note_parts": []},
+        {"rule": "differentiate", "inputs": ["eq1"], "latex": "p^{2}", "note": "a note",
+         "note_parts": [["text", "a note"]]}]}
     assert d.part(1) is d.part(1)  # one object per slice: shared by the claims that use it
     assert d.part(1).name == "demo, step 2" and d.part(0).name == "demo, steps 1-2"
 
