@@ -6,7 +6,17 @@ Selection and layout only: every verdict, evidence and derivation comes from the
 
 from __future__ import annotations
 
-from report.latex import Tex, escape, first_clauses, is_math, paper_math, paper_text, parts_tex
+import re
+
+from report.latex import (
+    Tex,
+    first_clauses,
+    is_math,
+    paper_math,
+    paper_text,
+    parts_tex,
+    prose,
+)
 from theory.verdict import LATEX_COLOURS
 
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
@@ -20,12 +30,24 @@ def _where(ref: str) -> str:
     return f"eq. ({rest})" if kind == "eq" else rest.replace("-", " ")
 
 
+def _cite(ref: str) -> str:
+    """Where a claim is in the paper as the text cites it: [HJK eq. N], or its text there."""
+    kind, _, rest = ref.partition(":")
+    if kind == "eq":
+        return f"[HJK eq. {rest}]"
+    where = re.sub(r"eq(\d+)", r"eq. \1", rest.replace("-", " "))
+    return f"the paper's {where}" if where in ("abstract", "introduction", "conclusion") else (
+        f"the paper's text, {where}")
+
+
 def _sentence(c: dict) -> str:
     """One sentence for a finding: the correction if there is one, else the evidence's start."""
     text = c["correction"] or c["evidence"]
     if len(text) > EVIDENCE_SENTENCE:
         cut = text[:EVIDENCE_SENTENCE]
-        text = cut[: cut.rfind("; ")] if "; " in cut else cut.rsplit(" ", 1)[0] + " ..."
+        ends = [i for i in range(len(cut)) if cut.startswith("; ", i)
+                and cut[:i].count("(") == cut[:i].count(")")]  # never inside parentheses
+        text = cut[: ends[-1]] if ends else cut.rsplit(" ", 1)[0] + " ..."
     return text
 
 
@@ -45,7 +67,7 @@ def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
 def _tex_or_text(c: dict, key: str) -> Tex:
     """Evidence or correction with its formulas typeset (theory/latex.markup's parts)."""
     parts = c.get(f"{key}_parts")
-    return parts_tex(parts) if parts else escape(c.get(key) or "")
+    return parts_tex(parts) if parts else prose(c.get(key) or "")
 
 
 def _asymptotic(answer: dict | None) -> dict | None:
@@ -53,7 +75,15 @@ def _asymptotic(answer: dict | None) -> dict | None:
     if not answer:
         return None
     return {"verdict": answer["verdict"], "color": VERDICT_COLORS[answer["verdict"]],
-            "evidence": answer["evidence"], "summary": answer.get("summary", "")}
+            "evidence": prose(answer["evidence"]), "summary": prose(answer.get("summary", ""))}
+
+
+def _final(c: dict) -> dict:
+    """The claim's final verdict (verification/decide/final.py); a bundle collected before
+    the final verdicts existed: the verdict at the paper's depth."""
+    return c.get("final") or {"verdict": c["verdict"], "rests_on": "the paper's depth",
+                              "regime": c.get("correction") if c["verdict"] == "regime-limited"
+                              else None}
 
 
 def claim_rows(bundle) -> list[dict]:
@@ -64,21 +94,29 @@ def claim_rows(bundle) -> list[dict]:
         derivation = c["derivation"] or {}
         steps = derivation.get("steps", [])
         name = derivation.get("name")
-        detailed = c["verdict"] != "holds"
+        final = _final(c)
+        detailed = final["verdict"] != "holds"
         shared = shown.get(name) if name and detailed else None
         if name and detailed and shared is None:
             shown[name] = i
         steps = [] if shared else steps
         math = c["paper_ref"].startswith("eq:") or is_math(c["quote"])
         rows.append({
-            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "verdict": c["verdict"],
-            "color": VERDICT_COLORS[c["verdict"]], "math": math,
+            "n": i, "id": c["id"], "where": _where(c["paper_ref"]), "cite": _cite(c["paper_ref"]),
+            "verdict": final["verdict"], "color": VERDICT_COLORS[final["verdict"]],
+            "at_depth": c["verdict"], "at_depth_color": VERDICT_COLORS[c["verdict"]],
+            "rests_on": final["rests_on"], "math": math,
+            "regime": (_tex_or_text(c, "correction") if final["regime"] and
+                       final["regime"] == c["correction"] else prose(final["regime"] or "")),
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"], Tex(a["latex"])) for a in c["asserted"]]),
-            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]))
+            "asserted": _lines([(a["key"].replace("_", " "), Tex(a["latex"]))
+                                for a in c["asserted"]]),
+            "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]),
+                           note=parts_tex(s["note_parts"]) if s.get("note_parts")
+                           else prose(s.get("note") or ""))
                       for s in steps],
             "evidence": c["evidence"], "correction": c["correction"],
-            "rules": ", ".join(c["rules"]), "dimensions": c["dimensions"],
+            "rules": ", ".join(dict.fromkeys(c["rules"])), "dimensions": c["dimensions"],
             "sentence": _sentence(c), "detailed": detailed,
             "evidence_tex": _tex_or_text(c, "evidence"),
             "correction_tex": _tex_or_text(c, "correction"),

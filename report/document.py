@@ -7,6 +7,7 @@ and table, renders templates/audit.tex.j2 and, where TeX exists, builds audit.pd
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import pathlib
@@ -18,11 +19,12 @@ from dataclasses import dataclass, field
 
 from report import depth as D
 from report import figures as F
+from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
-from report.latex import Tex, escape, render
+from report.latex import Tex, escape, parts_tex, prose, render
 from store.atomic_file import write_text
-from theory.verdict import LATEX_COLOURS
+from theory.verdict import LATEX_COLOURS, Z_AGREE, Z_BUDGET, Z_TENSION
 
 TEMPLATE = "audit.tex.j2"
 DEFAULT_TITLE = "An audit of Hong, Ji and Kim, Phys. Rev. Lett. 82, 3058 (1999)"
@@ -95,6 +97,9 @@ def exponent_rows(bundle) -> list[dict]:
                      "theory": f["theory"], "paper_value": f["paper_value"],
                      "paper_err": f["paper_err"], "ours": ours.get("exponent"),
                      "stat": ours.get("stat_err"), "sys": ours.get("sys_err"),
+                     "total": (math.hypot(ours["stat_err"], ours["sys_err"])
+                               if ours.get("stat_err") is not None
+                               and ours.get("sys_err") is not None else None),
                      "z": ours.get("z"), "verdict": ours.get("verdict", "n/a"),
                      "claim_verdict": f["verdict"],
                      "numeric": bundle.numeric_results.get(f["claim"]),
@@ -161,13 +166,23 @@ def _work_precision(bundle, folder: pathlib.Path, written: list | None) -> tuple
         return [], bundle.precision["skipped"] + "."
     data = _work_precision_csv(bundle.precision, folder)
     figs = [{"pdf": f"figures/{p.name}", "name": p.stem.removeprefix("work_precision_"),
+             "title": _study_title(p.stem.removeprefix("work_precision_")),
              "csv": data.get(p.stem, ""),
              "best": _best_per_method(bundle.precision, p.stem.removeprefix("work_precision_"))}
             for p in map(pathlib.Path, written) if p.suffix == ".pdf"]
     note = ("" if not bundle.precision.get("quick") else
-            "These diagrams come from the quick study (granaudit precision --quick); run "
-            "granaudit precision once and the report shows the full study.")
+            "the quick study (granaudit precision --quick); after granaudit precision the "
+            "report shows the full study")
     return figs, note
+
+
+def _study_title(name: str) -> str:
+    """A study scene's name in words (verification/precision/integrator_study.py SCENES)."""
+    from verification.precision.integrator_study import SCENES
+
+    words = {s.name: s.why for s in SCENES} | {
+        "evaluators": "the Hankel evaluators", "linear": "linear against nonlinear model"}
+    return words.get(name, name.replace("_", " "))
 
 
 def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
@@ -218,13 +233,27 @@ def limitations(bundle, wp_note: str, tex: bool) -> list[str]:
     if undecided and not bundle.settings["quick"]:
         out.append(f"Claims left undecided: {', '.join(undecided)}.")
     if wp_note:
-        out.append(wp_note)
-    vis = sorted({r["scene"]["v_i"] for r in bundle.sweep})
-    out.append(f"The regime map covers v_i = {', '.join(f'{v:g}' for v in vis)} only: the "
-               "impulses the paper's claims need.")
+        out.append("The work-precision diagrams come from a quick study (Appendix B).")
+    out.append(_impulse_range(bundle))
     out.append("The paper's own data are not available: its figures are compared through the "
                "numbers quoted in its text, not point by point.")
     return out
+
+
+def _impulse_range(bundle) -> str:
+    """Which impulses the regime map shows (those swept over p) and which only the scan at
+    one p reaches."""
+    ps: dict[float, set] = {}
+    for r in bundle.sweep:
+        ps.setdefault(r["scene"]["v_i"], set()).add(r["scene"]["p"])
+    mapped = sorted(v for v, p in ps.items() if len(p) > 1)
+    scan = sorted(v for v, p in ps.items() if len(p) == 1)
+    text = (f"The regime map covers v_i = {', '.join(f'{v:g}' for v in mapped)}, the impulses "
+            "swept over p")
+    if scan:
+        text += (f"; v_i = {', '.join(f'{v:g}' for v in scan)} enter only the impulse scan at "
+                 f"p = {', '.join(f'{p:g}' for p in sorted(set().union(*(ps[v] for v in scan))))}")
+    return text + "."
 
 
 def _verdict_counts(bundle) -> list[tuple[str, int, str]]:
@@ -274,9 +303,25 @@ def _min_digits(hankel: dict) -> list[tuple[str, int, int]]:
             for name, d in hankel["digits"].items()]
 
 
+def _steps(derivation: dict | None) -> list[dict]:
+    """A Derivation's JSON steps with their LaTeX marked as such."""
+    return [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]),
+                 note=parts_tex(s["note_parts"]) if s.get("note_parts")
+                 else prose(s.get("note") or ""))
+            for s in (derivation or {}).get("steps", [])]
+
+
 def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times: dict) -> dict:
     claims = claim_rows(bundle)
+    depth_rows = D.asymptotic_rows(bundle.depth) if getattr(bundle, "depth", None) else []
     return {
+        "headline": S.headline(bundle), "worth": S.worth(depth_rows),
+        "combined": S.combined_test(depth_rows) if depth_rows else None,
+        "final_counts": S.counts(bundle), "final_rule": bundle.audit.get("final_rule"),
+        "lp_steps": _steps(bundle.exponents.get("leading_pulse_derivation")),
+        "z_budget": Z_BUDGET, "z_agree": Z_AGREE, "z_tension": Z_TENSION,
+        "obs_tex": {"A_max": Tex("$A_{max}$"), "v_max": Tex("$v_{max}$"),
+                    "T_max": Tex("$T_{max}$"), "N_lead": Tex("$N$")},
         "title": title, "subtitle": "" if title == DEFAULT_TITLE else DEFAULT_TITLE,
         "bundle": bundle, "claims": claims,
         "findings": [c for c in claims if c["verdict"] not in QUIET and not c["finding"]],
@@ -289,7 +334,7 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "derivations": holding_derivations(claims),
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
-        "depth_rows": D.asymptotic_rows(bundle.depth) if getattr(bundle, "depth", None) else [],
+        "depth_rows": depth_rows,
         "depth_changes": D.change_rows(bundle) if getattr(bundle, "depth", None) else [],
         "depth_found": D.synthesis(bundle) if getattr(bundle, "depth", None) else None,
         "counts": _verdict_counts(bundle), "total": len(claims),

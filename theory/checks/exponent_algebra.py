@@ -13,7 +13,7 @@ from functools import lru_cache
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import fmt, interval, power, same
+from theory.checks.comparison import fmt, formula, interval, power, same
 from theory.checks.registry import check, verdict
 from theory.continuum import continuum_limit
 from theory.derivation import Derivation, exponent_of, vanishes
@@ -54,7 +54,7 @@ def _domain(asserted, name):
 
 def _elsewhere(asserted: sp.Expr, name: str) -> str:
     """The lattice-dispersion exponents on the regions where they differ from ``asserted``."""
-    return "; ".join(f"p in {interval(region)}: {power('h', expr)}"
+    return "; ".join(f"for p in {interval(region)} lattice dispersion gives {power('h', expr)}"
                      for expr, region in pieces(lattice_dispersion_exponents()[name])
                      if not region.is_empty and not same(expr, asserted))
 
@@ -77,7 +77,8 @@ def _exponent_story(name: str, beta_rel, alpha_rel) -> Derivation:
     d.add("substitute", ["eq13", "eq14"], paper_exponents()[name],
           f"the {words} exponent as the paper derives it")
     d.add("dispersion relation", ["eq3"], lattice_dispersion_exponents()[name],
-          "the same exponent from the lattice dispersion of eq. 3 (theory/lattice_dispersion.py)")
+          "the same exponent from the lattice dispersion of eq. 3 (the auditor's derivation, "
+          "in the section on the leading pulse)")
     return d
 
 
@@ -100,8 +101,8 @@ def judged(c, claims, asserted, algebra_ok, algebra_note, name, request=None):
           f"{'is' if beta_ok else 'is not'} the dominant balance of eq. 12; "
           f"lattice-dispersion re-derivation agrees on p in {interval(domain)}")
     corr = None if domain == M.P_DOMAIN else (
-        f"re-derived (lattice dispersion) for p in {interval(domain)} only; "
-        f"{_elsewhere(asserted, name)}")
+        f"the lattice-dispersion formula equals the paper's for p in {interval(domain)} only "
+        f"(whether either holds as h -> oo is the depth study's); {_elsewhere(asserted, name)}")
     return verdict(c, outcome, ev, corr, ("solve a linear system", "power counting"),
                    request=request, derivation=exponent_story(name, claims),
                    finding=None if beta_ok else "exponent-algebra")
@@ -161,8 +162,12 @@ def _eq14(c, claims):
                           sp.exp(coeff * M.phi), "the factor phi enters by: exp(i phi) for a phase")
     return verdict(c, "not-checkable" if phase_ok else "holds-with-correction",
                    "ansatz; the phase difference phi enters as "
-                   f"exp({sp.sstr(coeff)}*phi), {kind}",
-                   None if phase_ok else "exp(i k h - i omega t + i phi)", ("compare",),
+                   + formula(f"exp({sp.sstr(coeff)}*phi)", sp.exp(coeff * M.phi,
+                                                                   evaluate=False))
+                   + f", {kind}",
+                   None if phase_ok else formula(
+                       "exp(i k h - i omega t + i phi)",
+                       sp.exp(sp.I * (M.k * M.h - M.omega * M.t + M.phi))), ("compare",),
                    derivation=d)
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from theory import model as M
-from theory.checks.comparison import dims, fmt, same
+from theory.checks.comparison import dims, fmt, formula, same
 from theory.checks.registry import check, verdict
 from theory.derivation import Derivation
 from theory.exponents import exponent as _exp
@@ -58,7 +58,8 @@ def _units_g(c, claims):
     gr = gravity(c.asserted)
     lo, hi = gr["normal_g_range"]
     local = not matched and lo <= gr["g_implied_SI"] <= hi
-    ev = "; ".join(f"g = {float(r['g_SI']):g} m/s^2: sqrt(L/g) = {float(r['time_s']):.6e} s "
+    unit = formula("sqrt(L/g)", sp.sqrt(sp.Symbol("L") / M.g))
+    ev = "; ".join(f"g = {float(r['g_SI']):g} m/s^2: {unit} = {float(r['time_s']):.6e} s "
                    f"{'rounds' if r['rounds'] else 'does not round'} to the printed "
                    f"{float(c.asserted['time_s']):.4e} s (g = {sp.N(r['g_program'], 7)} in "
                    "these units)" for r in readings)
@@ -69,7 +70,7 @@ def _units_g(c, claims):
     d = Derivation("time unit for g = 1")
     for r in readings:
         d.add("unit conversion", ["text:units-g"], sp.Eq(sp.Symbol("t_0"), sp.N(r["time_s"], 7)),
-              f"sqrt(L/g) for g = {sp.N(r['g_SI'], 6)} m/s^2")
+              f"{unit} for g = {sp.N(r['g_SI'], 6)} m/s^2")
     return verdict(c, decide(bool(matched), corrected=local), ev,
                    None if matched or not local else
                    f"g = 1 holds for local g = {sp.N(gr['g_implied_SI'], 5)} m/s^2 only",
@@ -128,7 +129,9 @@ def _weak(c, claims):
     units = claims["text:units-g"].asserted
     v_si = sp.N(c.asserted["v_i"] * units["length_m"] / units["time_s"], 3)
     outcome = decide(weak) if weak else ("regime-limited" if decays else "fails")
-    return verdict(c, outcome, f"strain/overlap v/sqrt(p n g delta_n) at the top contact "
+    strain = formula("v/sqrt(p n g delta_n)", sp.Symbol("v") / sp.sqrt(
+        p * M.n * M.g * sp.Symbol("delta_n")))
+    return verdict(c, outcome, f"strain/overlap {strain} at the top contact "
                    f"(p=3/2): {imp['ratio_top']} {'<=' if weak else '>'} {WEAK_RATIO}; it falls "
                    f"as n^({imp['decay_exponent']}) below {WEAK_RATIO} for n > "
                    f"{imp['depth_below_threshold']}; v_i = {v_si} m/s",
@@ -146,7 +149,8 @@ def _fit(c, claims):
     return verdict(c, "needs-numerics", f"theory at p=3/2: {fmt(theory)} = "
                    f"{sp.N(theory, 4)}, paper's fit {float(a['value']):.{digits}f}±"
                    f"{float(a['err']):.{digits}f}: z (paper's fit vs formula, paper's error) = "
-                   f"{sp.N(z, 3)}; the harness must reproduce the fit", rules=("statistics",),
+                   f"{sp.N(z, 3)}; the simulated chain must reproduce the fit",
+                   rules=("statistics",),
                    request=fit_request(a, claims["text:chain-length"].asserted["N"]))
 
 
@@ -186,13 +190,16 @@ def _fig3(c, claims, p_values, kind):
     req = NumericRequest(kind, tuple(c.asserted["observables"]), scenes(claims, p_values),
                          theory="paper", alternative="lattice-dispersion")
     differ = sorted({name for q in p_values for name in _names_differ(q)})
-    return verdict(c, "needs-numerics", "lattice dispersion differs from the paper in "
-                   f"{differ or 'none'} at these p; lattice-dispersion minus paper "
-                   "grain-velocity exponent: "
-                   + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}" for q, d in diffs.items())
-                   + "; displacement: "
-                   + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values())
-                   + "; decided by simulated sweeps over p (harness)",
+    names = ", ".join(n.replace("_", " ") for n in differ)
+    gap = ("the lattice-dispersion exponents equal the paper's at every one of these p"
+           if not differ else f"lattice dispersion differs from the paper in the {names} "
+           "exponents at some of these p; lattice-dispersion minus paper grain-velocity "
+           "exponent: " + ", ".join(f"p={q:g}: {d['grain_velocity']:+.3f}"
+                                    for q, d in diffs.items())
+           + "; displacement: "
+           + ", ".join(f"{d['displacement']:+.3f}" for d in diffs.values()))
+    return verdict(c, "needs-numerics", gap
+                   + "; decided by simulated sweeps over p",
                    rules=("compare",), request=req)
 
 
@@ -216,7 +223,7 @@ def _fig3_cause(c, claims):
                          scenes(claims, ps), theory="paper", cause=c.asserted["cause"])
     return verdict(c, "needs-numerics", "a deviation caused by nonlinearity must vanish as "
                    "v_i -> 0, where eq. 1 is linear to first order; decided by simulating the "
-                   "same p at a weak impulse (harness)", rules=("compare",), request=req)
+                   "same p at a weak impulse", rules=("compare",), request=req)
 
 
 def _smallest_fit(claims) -> PaperFit:
@@ -266,4 +273,4 @@ def _fig1(c, claims):
     return verdict(c, "needs-numerics", "the displacement is the time integral of the "
                    "velocity, so the leading displacement peak belongs to the leading velocity "
                    "pulse when A_max ~ v_max T_max along the chain; decided by the fitted "
-                   "exponents (harness)", rules=("integrate",), request=req, derivation=d)
+                   "exponents", rules=("integrate",), request=req, derivation=d)

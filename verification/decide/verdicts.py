@@ -110,8 +110,8 @@ def _fig3_fit(req: NumericRequest, results) -> dict:
         f" (z = {linear[(p, name)]:+.1f} at v_i = {LINEAR_VI:g})" if (p, name) in linear else
         f"{name} at p = {p:g}: z = {z:+.1f} (no run at v_i = {LINEAR_VI:g})"
         for p, name, z in bad)
-    words = ("every point in tension agrees at the linear impulse: the law holds, the paper's "
-             "impulse moves these exponents" if recovered else
+    words = ("every point beyond the claim's threshold agrees at the linear impulse: the law "
+             "holds, the paper's impulse moves these exponents" if recovered else
              "the deviation does not go away at the linear impulse")
     return {"holds": recovered, "verdict": "holds-with-tension" if recovered else "fails",
             "evidence": f"{words}; {ev}; {moved}"}
@@ -204,8 +204,8 @@ def _integrator_error(req: NumericRequest, precision: dict | None) -> dict:
     return {"holds": worst < smallest, "evidence": (
         f"Gear (4 values, corrector 1/6, 5/6, 1, 1/3) in the work-precision study: largest "
         f"exponent error {worst:.1e} at its coarsest step dt omega_max = {coarsest:.3g} "
-        f"(scenes {', '.join(sorted({p[2] for p in points}))}), against the paper's smallest "
-        f"quoted error {smallest:g}")}
+        f"(all {len({p[2] for p in points})} scenes of the work-precision study), against "
+        f"the paper's smallest quoted error {smallest:g}")}
 
 
 @functools.lru_cache(maxsize=4)
