@@ -23,6 +23,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from numerics.lattice_wkb import excess
+from numerics.lobe import lobe_edges
 from numerics.propagator import Pulse, TransformFailure
 
 ARRIVAL_FRACTION = 0.01  # as verification/observables.py
@@ -90,14 +91,7 @@ class _SmoothSnapshot:
 def _count(grains, v) -> tuple[int, int] | None:
     """(peak grain, count) of the leading positive lobe of a snapshot (observables.py); None
     where the lobe still touches the top grain (observables.py skips those snapshots)."""
-    top = float(np.max(v))
-    front = int(np.flatnonzero(v > ARRIVAL_FRACTION * top)[-1])
-    peak = front
-    while peak > 0 and v[peak - 1] >= v[peak]:
-        peak -= 1
-    back = peak
-    while back > 0 and v[back - 1] > 0.0:
-        back -= 1
+    back, peak, front = lobe_edges(v, ARRIVAL_FRACTION)
     if back == 0:
         if grains[0] <= 2:
             return None

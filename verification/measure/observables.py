@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from numerics.lobe import lobe_edges
+
 ARRIVAL_FRACTION = 0.01  # of max |x|: well above roundoff, well below the leading peak
 
 
@@ -153,14 +155,7 @@ def leading_lobe(v: np.ndarray, fraction: float = ARRIVAL_FRACTION) -> tuple[int
     top = float(np.nanmax(v))
     if not top > 0.0:
         return (-1, -1, -1)
-    front = int(np.flatnonzero(v > fraction * top)[-1])
-    peak = front
-    while peak > 0 and v[peak - 1] >= v[peak]:
-        peak -= 1
-    back = peak
-    while back > 0 and v[back - 1] > 0.0:
-        back -= 1
-    return back, peak, front
+    return lobe_edges(np.nan_to_num(v, nan=0.0), fraction)
 
 
 def _time_readings(traj, sign: float, reflection: np.ndarray) -> dict:
