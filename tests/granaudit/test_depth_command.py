@@ -40,3 +40,28 @@ def test_depth_bad_input_exits_2(argv, capsys, tmp_path):
     assert code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "error" in err
+
+
+def test_auto_gives_the_deep_study_validated_on_the_time_domain(capsys, tmp_path):
+    argv = ["depth", "--p", "1.5", "--vi", "1e-6", "--N", "400", "--h-max", "1e4",
+            "--cache-dir", str(tmp_path), "--json"]
+    assert main(argv) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["method"] == "deep" and doc["h_max"] == 1e4 and doc["scene"]["v_i"] == 0.0
+    assert set(doc["peaks"]) == set(OBSERVABLES)
+    assert all(r["h"] >= 10 and r["value"] > 0 for r in doc["peaks"]["v_max"])
+    v = doc["validation"]
+    assert v["v_i"] == 1e-6 and v["N"] == 400 and v["h_checked"][0] >= 10
+    # at v_i = 1e-6 the chain is linear to ~1e-6 and the time domain's step error is ~1e-6
+    # (README: 6e-7 and 1.2e-6 at N = 8000): a propagator off by more than 1e-4 fails here
+    assert max(v["max_rel_diff"].values()) < 1e-4, v
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["depth", "--method", "time", "--h-max", "1e9"], "--h-max is the deep"),
+    (["depth", "--method", "deep", "--h-max", "10"], "below"),
+    (["depth", "--method", "deep", "--h-max", "1e16"], "double precision"),
+])
+def test_deep_bad_depth_exits_2(argv, words, capsys, tmp_path):
+    assert main([*argv, "--cache-dir", str(tmp_path)]) == 2
+    assert words in capsys.readouterr().err
