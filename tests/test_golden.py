@@ -43,6 +43,19 @@ def test_resimulated_exponents_stay_inside_their_error_bars(row):
 ASYMPTOTIC = GOLDEN["asymptotic"]
 
 
+def assert_rerun_within_pinned(doc: dict, pinned: dict, deep: dict) -> None:
+    """The re-run's X_inf within the pinned error, and the pinned reduced X_inf consistent with
+    the pinned deeper one within the project's z budget (two depths of one extrapolation)."""
+    from theory.verdict import Z_BUDGET
+
+    for name, o in pinned["observables"].items():
+        now = doc["asymptotic"][name]["exponent"]
+        assert abs(now - o["exponent"]) <= o["err"], (name, now, o["exponent"], o["err"])
+        d = deep["observables"][name]
+        gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
+        assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)
+
+
 def test_asymptotic_anchors_say_how_they_were_made():
     assert ASYMPTOTIC["made_by"].startswith("python tests/golden/make_exponents.py")
     assert [r["p"] for r in ASYMPTOTIC["grid"]] == [1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0]
@@ -53,19 +66,12 @@ def test_asymptotic_anchors_say_how_they_were_made():
 def test_resimulated_extrapolation_stays_inside_its_error_bar():
     """The reduced study (p = 3/2, N = 8000, seconds) re-simulated: X_inf within the pinned
     error; and the pinned reduced X_inf agrees with the deep one (N = 1e5) within the budget."""
-    from theory.verdict import Z_BUDGET
     from verification.measure.depth import study
 
     pinned = ASYMPTOTIC["reduced"]
     doc = study(pinned["p"], pinned["v_i"], pinned["N"])
     deep = next(r for r in ASYMPTOTIC["grid"] if r["p"] == pinned["p"])
-    for name, o in pinned["observables"].items():
-        now = doc["asymptotic"][name]["exponent"]
-        assert abs(now - o["exponent"]) <= o["err"], (name, now, o["exponent"], o["err"])
-        d = deep["observables"][name]
-        # two depths of one extrapolation: consistent within the project's z budget
-        gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
-        assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)
+    assert_rerun_within_pinned(doc, pinned, deep)
 
 
 DEEP = GOLDEN.get("deep")
@@ -83,15 +89,9 @@ def test_rerun_deep_extrapolation_stays_inside_its_error_bar():
     """The reduced deep study (p = 3/2 to h = 1e5, seconds) re-run: X_inf within the pinned
     error; and the pinned reduced X_inf agrees with the pinned one to h = 1e12 within the
     budget (two depths of one extrapolation)."""
-    from theory.verdict import Z_BUDGET
     from verification.measure.deep import deep_study
 
     pinned = DEEP["reduced"]
     doc = deep_study(pinned["p"], pinned["h_max"])
     deep = next(r for r in DEEP["grid"] if r["p"] == pinned["p"])
-    for name, o in pinned["observables"].items():
-        now = doc["asymptotic"][name]["exponent"]
-        assert abs(now - o["exponent"]) <= o["err"], (name, now, o["exponent"], o["err"])
-        d = deep["observables"][name]
-        gap = abs(o["exponent"] - d["exponent"]) / math.hypot(o["err"], d["err"])
-        assert gap <= Z_BUDGET, (name, o["exponent"], d["exponent"], gap)
+    assert_rerun_within_pinned(doc, pinned, deep)

@@ -34,14 +34,14 @@ def fit_range(h_max: float) -> tuple[float, float]:
     return max(MIN_FIT_START, h_max / 10**FIT_DECADES), h_max
 
 
-def _local(rows: list[dict]) -> list[dict]:
+def _local(name: str, rows: list[dict]) -> list[dict]:
     """The running exponents in the time-domain study's form: each centred difference spans
     its two neighbours on the grid (h_lo, h_hi)."""
     out = []
     for i, r in enumerate(rows):
         lo = rows[i - 1]["h"] if i else r["h"]
         hi = rows[i + 1]["h"] if i + 1 < len(rows) else r["h"]
-        out.append({"observable": None, "h": r["h"], "h_lo": lo, "h_hi": hi,
+        out.append({"observable": name, "h": r["h"], "h_lo": lo, "h_hi": hi,
                     "exponent": r["exponent"], "stat_err": r["err"], "sys_err": 0.0,
                     "err": r["err"]})
     return out
@@ -84,11 +84,7 @@ def deep_study(p: float, h_max: float = H_MAX, progress=None) -> dict:
     series = deep_series(p, h_max, progress=progress)
     analysed = analyse(series, fit_range(h_max))
     w = correction_exponent(p)
-    local = {}
-    for name, a in analysed.items():
-        local[name] = _local(a["local"])
-        for r in local[name]:
-            r["observable"] = name
+    local = {name: _local(name, a["local"]) for name, a in analysed.items()}
     asym = {name: _asymptotic(a["asymptotic"], w) for name, a in analysed.items()}
     theory = theory_table(p)
     return json_safe({

@@ -15,15 +15,20 @@ from verification.measure.scaling import check_length
 from verification.runs.grid import Point, run_grid
 
 
+def _cached(cache, job: str, compute, **key) -> dict:
+    """``compute()`` through ``cache`` under (job, key), marked ``cached``; no cache: computed."""
+    if cache is None:
+        return compute() | {"cached": False}
+    doc, cached = cache.get_or_compute(job, compute, **key)
+    return doc | {"cached": cached}
+
+
 def cached_study(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
     """``study`` through the cache (store/cache.py), keyed by scene and code."""
     def compute() -> dict:
         return json_safe(study(p, v_i, N, progress=progress))
 
-    if cache is None:
-        return compute() | {"cached": False}
-    doc, cached = cache.get_or_compute(JOB, compute, p=float(p), v_i=float(v_i), N=int(N))
-    return doc | {"cached": cached}
+    return _cached(cache, JOB, compute, p=float(p), v_i=float(v_i), N=int(N))
 
 
 def studies(ps, v_i: float, N: int, executor=None, cache=None, progress=None) -> dict:
@@ -48,10 +53,7 @@ def cached_deep(p: float, h_max: float = deep.H_MAX, cache=None, progress=None) 
     def compute() -> dict:
         return deep.deep_study(p, h_max, progress=progress)
 
-    if cache is None:
-        return compute() | {"cached": False}
-    doc, cached = cache.get_or_compute(DEEP_JOB, compute, p=float(p), h_max=float(h_max))
-    return doc | {"cached": cached}
+    return _cached(cache, DEEP_JOB, compute, p=float(p), h_max=float(h_max))
 
 
 VALIDATION_JOB = "depth-validation"
@@ -65,11 +67,7 @@ def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -
     def compute() -> dict:
         return json_safe(deep.validation(p, v_i, observe(p, v_i, N, progress=progress)))
 
-    if cache is None:
-        return compute() | {"cached": False}
-    doc, cached = cache.get_or_compute(VALIDATION_JOB, compute, p=float(p), v_i=float(v_i),
-                                       N=int(N))
-    return doc | {"cached": cached}
+    return _cached(cache, VALIDATION_JOB, compute, p=float(p), v_i=float(v_i), N=int(N))
 
 
 def deep_studies(ps, h_max: float = deep.H_MAX, executor=None, cache=None,
