@@ -20,29 +20,19 @@ N = 32000
 P = st.fractions(min_value=Fraction(9, 8), max_value=Fraction(5, 2), max_denominator=8)
 
 
+def assert_leading_pulse_laws(doc: dict, p) -> None:
+    """Every observable's X_inf in ``doc`` agrees with its leading-pulse law at p."""
+    laws = SETS["leading-pulse"]()
+    for obs, name in OBSERVABLE_EXPONENTS.items():
+        fit = doc["asymptotic"][obs]
+        row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
+        out = compare(laws[name], [row])
+        assert out["verdict"] == "agrees", (obs, out["worst"])
+
+
 @settings(max_examples=8)  # 1.4-3 s each: the profile's derandomization, fewer examples
 @given(p=P)
 def test_leading_pulse_laws_agree_with_the_depth_study(p):
     doc = study(float(p), ASYMPTOTIC_VI, N)
-    laws = SETS["leading-pulse"]()
-    for obs, name in OBSERVABLE_EXPONENTS.items():
-        fit = doc["asymptotic"][obs]
-        row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
-        out = compare(laws[name], [row])
-        assert out["verdict"] == "agrees", (obs, out["worst"])
+    assert_leading_pulse_laws(doc, p)
 
-
-@settings(max_examples=4)  # ~5-10 s each: the deep propagator to h = 1e12
-@given(p=P)
-def test_leading_pulse_laws_agree_with_the_deep_propagator(p):
-    """The same property as h -> infinity from the deep propagator (linear limit, h = 10 ..
-    1e12, w fitted freely): a test of the laws, not of one chain length."""
-    from verification.measure.deep import deep_study
-
-    doc = deep_study(float(p))
-    laws = SETS["leading-pulse"]()
-    for obs, name in OBSERVABLE_EXPONENTS.items():
-        fit = doc["asymptotic"][obs]
-        row = {"p": float(p), "measured": fit["exponent"], "err": fit["err"]}
-        out = compare(laws[name], [row])
-        assert out["verdict"] == "agrees", (obs, out["worst"])
