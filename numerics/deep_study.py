@@ -1,29 +1,16 @@
-"""The depth study in the linear limit (v_i -> 0) from the deep propagator: the leading peaks
-on a geometric grid h = 10 .. h_max, their running exponents d ln X / d ln h, and X_inf with a
-correction exponent w fitted freely (design.md: a correction exponent is measured, not borrowed
-from the theory under test) [HJK eq. 10] [HJK eq. 15] [HJK eq. 17].
-
-Running exponent at grid point i: the centred difference of ln X in ln h over points i -+ 1
-(the grid is geometric: second order in the spacing, error k'' (Delta ln h)^2/6 ~ 1e-8 at
-10 points per decade for corrections ~ h^-w, w <= 1).
-
-Asymptotic exponent: X_eff(h) = X_inf + C h^-w on the deepest decades (FIT_RANGE), w free
-(least squares in (X_inf, C) at each w, w by a bounded scalar search).  Its error: the fit's
-regression error with, in quadrature, the shifts under (a) the fit started two decades deeper
-and (b) a second correction term C2 h^-2w.  ``respects_trend``: where the running exponents are
-monotone over the range, X_inf must lie beyond the deepest of them in the trend's direction.
-At p = 3 the correction is logarithmic (J(h) ~ ln h): X_eff = X_inf + C/ln h is fitted
-beside the free power and the difference is reported.
+"""The depth series in the linear limit (v_i -> 0) from the deep propagator: the leading peaks
+on a geometric grid h = 10 .. h_max, ten depths per decade, and the matching-depth study that
+bounds the propagator's own error there [HJK eq. 3].  What the series says as h -> infinity
+(running exponents, X_inf with free corrections) is verification/measure/extrapolation.py's.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from numerics.propagator import H_MAX, Propagator, TransformFailure, check_input
 from numerics.pulse_lobe import leading_lobe
@@ -32,9 +19,6 @@ from numerics.pulse_peaks import LeadingPeaks, leading_peaks
 H_MIN = 10.0  # past the top's transient, as verification/depth.py
 PER_DECADE = 10  # grid points per decade (the issue's minimum)
 H_MAX_MIN = 1e3  # a study needs two decades above H_MIN for running exponents
-FIT_RANGE = (1e6, 1e12)  # the deepest decades: the correction fit
-DEEPER = 100.0  # variant (a): the fit started two decades deeper
-W_BOUNDS = (0.01, 3.0)  # free correction exponent searched in this range
 OBSERVABLES = ("A_max", "v_max", "T_max")  # on the grid h; N_lead at its lobes' peak grains
 
 
@@ -125,124 +109,6 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     return DeepSeries(float(p), grid, arr["A_max"], arr["v_max"], arr["T_max"], err,
                       tuple(peaks), lobe_h=lobe_h, N_lead=n_lead, wall_s=wall,
                       lobe_failed=tuple(lobe_failed))
-
-
-def running_exponents(h, x, err=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(h_i, k_i, err_i): centred differences of ln X in ln h at interior grid points."""
-    lh, lx = np.log(np.asarray(h, dtype=float)), np.log(np.asarray(x, dtype=float))
-    span = lh[2:] - lh[:-2]
-    k = (lx[2:] - lx[:-2]) / span
-    e = np.zeros_like(k) if err is None else (np.asarray(err)[2:] + np.asarray(err)[:-2]) / span
-    return np.asarray(h)[1:-1], k, e
-
-
-@dataclass(frozen=True)
-class CorrectionFit:
-    """X_inf with its error from running exponents (module doc)."""
-
-    x_inf: float
-    err: float
-    w: float
-    w_err: float
-    stat_err: float
-    shifts: dict
-    points: int
-    h_range: tuple[float, float]
-    respects_trend: bool | None
-    log_fit: float | None = None  # X_inf of X_inf + C/ln h (p = 3)
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-
-def _linear(h, k, w: float, terms: int = 1):
-    """Least squares of k = X_inf + sum_j C_j h^(-j w): (coef, ssr, cov)."""
-    cols = [np.ones_like(h)] + [h ** (-(j + 1) * w) for j in range(terms)]
-    A = np.column_stack(cols)
-    coef, *_ = np.linalg.lstsq(A, k, rcond=None)
-    r = k - A @ coef
-    ssr = float(r @ r)
-    dof = max(len(k) - len(cols) - 1, 1)
-    cov = max(ssr / dof, 1e-300) * np.linalg.pinv(A.T @ A)
-    return coef, ssr, cov
-
-
-def free_w_fit(h, k, terms: int = 1) -> tuple[float, float, float, float]:
-    """(X_inf, its regression error, w, w's error) with w free (module doc)."""
-    h, k = np.asarray(h, dtype=float), np.asarray(k, dtype=float)
-    scale = h / h[0]  # h^-w relative to the range's start: conditioning
-
-    def ssr(lw: float) -> float:
-        return _linear(scale, k, math.exp(lw), terms)[1]
-
-    best = minimize_scalar(ssr, bounds=tuple(math.log(b) for b in W_BOUNDS), method="bounded",
-                           options={"xatol": 1e-10})
-    w = math.exp(best.x)
-    coef, s0, cov = _linear(scale, k, w, terms)
-    # w's error from the curvature of the SSR profile (Gauss: var = 2 sigma^2 / SSR'')
-    dof = max(len(k) - terms - 2, 1)
-    sigma2 = max(s0 / dof, 1e-300)
-    d = 1e-3
-    curv = (ssr(best.x + d) - 2 * s0 + ssr(best.x - d)) / d**2
-    w_err = w * math.sqrt(2 * sigma2 / curv) if curv > 0 else math.inf
-    return float(coef[0]), math.sqrt(max(cov[0, 0], 0.0)), w, w_err
-
-
-def correction_fit(h, k, h_range=FIT_RANGE, logarithmic: bool = False,
-                   floor: float = 0.0) -> CorrectionFit:
-    """X_inf and a free w from running exponents (h, k) over ``h_range`` (module doc);
-    ``floor``: the propagator's own error in the running exponents, added in quadrature."""
-    h, k = np.asarray(h, dtype=float), np.asarray(k, dtype=float)
-    sel = (h >= h_range[0]) & (h <= h_range[1])
-    if np.count_nonzero(sel) < 8:
-        raise ValueError(f"{np.count_nonzero(sel)} running exponents in h = [{h_range[0]:g}, "
-                         f"{h_range[1]:g}]; need 8")
-    hs, ks = h[sel], k[sel]
-    x, stat, w, w_err = free_w_fit(hs, ks)
-    shifts = {}
-    deep = hs >= h_range[0] * DEEPER
-    if np.count_nonzero(deep) >= 6:
-        shifts["deeper_start"] = abs(free_w_fit(hs[deep], ks[deep])[0] - x)
-    if len(hs) >= 10:
-        shifts["second_term"] = abs(free_w_fit(hs, ks, terms=2)[0] - x)
-    log_x = None
-    if logarithmic:
-        A = np.column_stack([np.ones_like(hs), 1.0 / np.log(hs)])
-        log_x = float(np.linalg.lstsq(A, ks, rcond=None)[0][0])
-        shifts["logarithmic"] = abs(log_x - x)
-    shifts["propagator"] = floor
-    err = math.sqrt(stat**2 + sum(v * v for v in shifts.values()))
-    dk = np.diff(ks)
-    trend = None
-    if np.all(dk < 0) or np.all(dk > 0):
-        trend = bool((x - ks[-1]) * np.sign(dk[-1]) >= -err)
-    return CorrectionFit(x, err, w, w_err, stat, shifts, int(len(hs)),
-                         (float(hs[0]), float(hs[-1])), trend, log_x)
-
-
-EXPONENT_FLOOR = 5e-8  # the propagator's error in a running exponent at 1e12: matching_shift
-# (<= 3e-8 at p = 1.25 .. 2 with matching_depth's h0) plus the peaks' budget over the spacing
-
-
-def analyse(series: DeepSeries, h_range=FIT_RANGE) -> dict:
-    """{observable: {"local": [{h, exponent, err}], "asymptotic": CorrectionFit dict}}: the
-    running exponents and X_inf with a free w (logarithmic variant at p = 3), JSON-able."""
-    out = {}
-    names = OBSERVABLES + (("N_lead",) if series.N_lead is not None else ())
-    for name in names:
-        if name == "N_lead":  # an integer count: its rounding is the error, 0.5 grain
-            h, k, e = running_exponents(series.lobe_h, series.N_lead, 0.5 / series.N_lead)
-        else:
-            h, k, e = running_exponents(series.h, getattr(series, name), series.err[name])
-        local = [{"h": float(a), "exponent": float(b), "err": float(math.hypot(c, EXPONENT_FLOOR))}
-                 for a, b, c in zip(h, k, e, strict=True)]
-        try:
-            fit = correction_fit(h, k, h_range, logarithmic=series.p == 3.0,
-                                 floor=EXPONENT_FLOOR).to_dict()
-        except ValueError as exc:  # too few points in the range: its reason, never a number
-            fit = {"x_inf": math.nan, "err": math.nan, "reason": str(exc)}
-        out[name] = {"local": local, "asymptotic": fit}
-    return out
 
 
 def matching_shift(p: float, h0s=(25_000, 50_000, 100_000), depths=(10**10, 10**11, 10**12),

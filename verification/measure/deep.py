@@ -1,6 +1,6 @@
 """The depth study of one p from the deep propagator (numerics/propagator.py): the leading
 peaks of the linear chain [HJK eq. 3] on a geometric grid h = 10 .. h_max, their running
-exponents and X_inf with a freely fitted correction exponent (numerics/deep_study.py),
+exponents and X_inf with freely fitted corrections (verification/measure/extrapolation.py),
 against every theory set [HJK eq. 10] [HJK eq. 15] [HJK eq. 17] [HJK eq. 18].
 
 The document has the time-domain study's shape (verification/measure/depth.py: scene, local,
@@ -17,11 +17,17 @@ import time
 
 import numpy as np
 
-from numerics.deep_study import FIT_RANGE, analyse, check_h_max, deep_series
+from numerics.deep_study import OBSERVABLES, DeepSeries, check_h_max, deep_series
 from numerics.propagator import Propagator, check_input, matching_depth
 from numerics.pulse_peaks import leading_peaks
 from store.cache import json_safe
 from verification.measure.depth import correction_exponent, theory_table, verdicts
+from verification.measure.extrapolation import (
+    EXPONENT_FLOOR,
+    FIT_RANGE,
+    correction_fit,
+    running_exponents,
+)
 
 METHOD = "deep"
 H_MAX = 1e12  # the issue's depth: local exponents there to ~1e-5 from a propagator exact to 1e-6
@@ -32,6 +38,27 @@ MIN_FIT_START = 100.0  # a shallower study fits from here (past the top's transi
 def fit_range(h_max: float) -> tuple[float, float]:
     """The deepest FIT_DECADES decades below h_max, starting no shallower than MIN_FIT_START."""
     return max(MIN_FIT_START, h_max / 10**FIT_DECADES), h_max
+
+
+def analyse(series: DeepSeries, h_range=FIT_RANGE) -> dict:
+    """{observable: {"local": [{h, exponent, err}], "asymptotic": CorrectionFit dict}}: the
+    running exponents and X_inf with a free w (logarithmic variant at p = 3), JSON-able."""
+    out = {}
+    names = OBSERVABLES + (("N_lead",) if series.N_lead is not None else ())
+    for name in names:
+        if name == "N_lead":  # an integer count: its rounding is the error, 0.5 grain
+            h, k, e = running_exponents(series.lobe_h, series.N_lead, 0.5 / series.N_lead)
+        else:
+            h, k, e = running_exponents(series.h, getattr(series, name), series.err[name])
+        local = [{"h": float(a), "exponent": float(b), "err": float(math.hypot(c, EXPONENT_FLOOR))}
+                 for a, b, c in zip(h, k, e, strict=True)]
+        try:
+            fit = correction_fit(h, k, h_range, logarithmic=series.p == 3.0,
+                                 floor=EXPONENT_FLOOR).to_dict()
+        except ValueError as exc:  # too few points in the range: its reason, never a number
+            fit = {"x_inf": math.nan, "err": math.nan, "reason": str(exc)}
+        out[name] = {"local": local, "asymptotic": fit}
+    return out
 
 
 def _local(name: str, rows: list[dict]) -> list[dict]:
@@ -55,11 +82,16 @@ def _asymptotic(fit: dict, w_theory: float) -> dict:
     lo, hi = fit["h_range"]
     method = (f"X_inf + C h^-w over h = {lo:.3g}..{hi:.3g}, w fitted freely: {fit['w']:.3g} "
               f"+- {fit['w_err']:.2g} (theory's leading-pulse w: {w_theory:.3g})")
+    if fit.get("two_power"):
+        two = fit["two_power"]
+        method += (f"; with a second free power over h = {two['h_range'][0]:.3g}..: X_inf "
+                   f"{two['x_inf']:.7g}, w = {two['w'][0]:.3g}, {two['w'][1]:.3g}")
     return {"exponent": fit["x_inf"], "err": fit["err"], "stat_err": fit["stat_err"],
             "sys_err": math.sqrt(max(fit["err"] ** 2 - fit["stat_err"] ** 2, 0.0)),
             "method": method, "w": fit["w"], "w_err": fit["w_err"], "w_theory": w_theory,
             "points": fit["points"], "shifts": fit["shifts"],
-            "respects_trend": fit["respects_trend"], "log_fit": fit["log_fit"]}
+            "respects_trend": fit["respects_trend"], "log_fit": fit["log_fit"],
+            "two_powers": fit["two_power"]}
 
 
 def plan(p: float, h_max: float) -> dict:

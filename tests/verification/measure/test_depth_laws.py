@@ -36,3 +36,14 @@ def test_leading_pulse_laws_agree_with_the_depth_study(p):
     doc = study(float(p), ASYMPTOTIC_VI, N)
     assert_leading_pulse_laws(doc, p)
 
+
+
+@settings(max_examples=4)  # ~8 s each: the deep propagator to h = 1e12
+@given(p=P)
+def test_leading_pulse_laws_agree_with_the_deep_propagator(p):
+    """The same property as h -> infinity from the deep propagator (linear limit, h = 10 ..
+    1e12, corrections fitted freely): a test of the laws, not of one chain length.  Restored
+    once the estimator's error covered two corrections of opposite sign (p = 17/8's T_max)."""
+    from verification.measure.deep import deep_study
+
+    assert_leading_pulse_laws(deep_study(float(p)), p)
