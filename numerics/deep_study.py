@@ -74,18 +74,20 @@ class DeepSeries:
 
 def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
                 propagator: Propagator | None = None, progress=None,
-                lobes: bool = True) -> DeepSeries:
+                lobes: bool = True, factor=None, h_min: float = H_MIN) -> DeepSeries:
     """The leading peaks on ``depth_grid(h_max)`` at v_i -> 0 (v_i = 1: the chain is linear);
-    ``lobes``: N_lead too (numerics/pulse_lobe.py), at the grains where the lobes peak."""
+    ``lobes``: N_lead too (numerics/pulse_lobe.py), at the grains where the lobes peak;
+    ``factor``: a finite impulse's injected spectrum (numerics/finite_impulse.py), valid at
+    depths from its h0 = ``h_min`` down."""
     check_input(p, 1.0)
-    grid = depth_grid(h_max, per_decade)
+    grid = depth_grid(h_max, per_decade, h_min)
     t0 = time.perf_counter()
     prop = propagator or Propagator.of(p, h0=None, h_max=float(grid[-1]))
     t1 = time.perf_counter()
     peaks, lobe_list, lobe_failed = [], [], []
     decade = np.floor(np.log10(grid) + 1e-9).astype(int)
     for d in np.unique(decade):  # one node set (one recursion) per decade of depths
-        group = prop.group(grid[decade == d])
+        group = prop.group(grid[decade == d], factor=factor)
         for i in range(len(group.depths)):
             pulse = group.pulse(i)
             peaks.append(leading_peaks(pulse))

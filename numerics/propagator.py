@@ -209,9 +209,12 @@ class Propagator:
             out[i] = out[i] + acc
         return out
 
-    def group(self, depths, budget: float = 1e-11) -> PulseGroup:
-        """The pulses of several depths on one set of frequency nodes (one recursion)."""
-        return PulseGroup(self, np.atleast_1d(np.asarray(depths, dtype=np.int64)), budget)
+    def group(self, depths, budget: float = 1e-11, factor=None) -> PulseGroup:
+        """The pulses of several depths on one set of frequency nodes (one recursion);
+        ``factor(omega)``: a spectrum multiplying every member's transfer (a finite impulse's
+        injected spectrum, numerics/finite_impulse.py)."""
+        depths = np.atleast_1d(np.asarray(depths, dtype=np.int64))
+        return PulseGroup(self, depths, budget, factor)
 
     def pulse(self, h: float, budget: float = 1e-11) -> Pulse:
         """The time signal at depth h near its arrival (module doc)."""
@@ -222,8 +225,9 @@ class PulseGroup:
     """Depths that share one Bromwich line and one node set: sigma from the deepest's omega_h
     (SIGMA omega_h), Omega where every member's integrand has fallen below TAIL."""
 
-    def __init__(self, prop: Propagator, depths: np.ndarray, budget: float) -> None:
-        self.prop, self.depths, self.budget = prop, depths, budget
+    def __init__(self, prop: Propagator, depths: np.ndarray, budget: float,
+                 factor=None) -> None:
+        self.prop, self.depths, self.budget, self.factor = prop, depths, budget, factor
         self.omega_h = np.array([prop.scale(float(h)) for h in depths])
         self.sigma = SIGMA * float(self.omega_h.min())
         ref = float(self.omega_h.max())
@@ -243,6 +247,8 @@ class PulseGroup:
         self.nodes = self.omega_cut * x + 1j * self.sigma
         self.weights, self.half = self.omega_cut * w, self.omega_cut * half
         self.transfer = np.exp(self.prop.log_transfer(self.depths, self.nodes))
+        if self.factor is not None:
+            self.transfer = self.transfer * self.factor(self.nodes)[None, :]
 
     def finer(self) -> bool:
         """Double the nodes of every member; False when NODES is exhausted."""
