@@ -13,8 +13,8 @@ the nonlinear top's mark on grain h0, per unit impulse, from two time-domain run
 step (their step errors cancel to first order in the difference).  The record ends before the
 wall's echo returns to h0; du's tail beyond it, a power C s^-a fitted on the record's last
 half, is integrated in closed form (an incomplete gamma function); the same with the tail fitted
-on the record's third quarter is its variant (measured: it moves the peaks at 1e12 by < 1e-5 of
-the mark at p = 3/2, v_i = 0.1; the tail hardly matters because omega_h T_record >> 1).
+on the record's third quarter is its variant (measured: it moves the mark at 1e12 by < 1e-5 at
+p = 3/2, v_i = 0.1; the tail hardly matters because omega_h T_record >> 1).
 
 Linearity at h0: the first nonlinear term of the contact force relative to the linear one is
 (p - 1)/2 x strain/delta0 (binomial series of (delta0 + x)^p); ``nonlinearity`` is its

@@ -28,6 +28,7 @@ from verification.measure.extrapolation import (
     correction_fit,
     running_exponents,
 )
+from verification.measure.fits import FitError, fit_power_law
 
 METHOD = "deep"
 H_MAX = 1e12  # the issue's depth: local exponents there to ~1e-5 from a propagator exact to 1e-6
@@ -151,20 +152,45 @@ def linear_peaks(p: float, depths) -> dict:
     return {name: np.array([getattr(pk, name) for pk in peaks]) for name in VALIDATED}
 
 
+MARK_FROM = 100.0  # the mark's form is fitted from here down (past the top's transient)
+
+
+def mark_form(h, mark) -> dict:
+    """The impulse's mark X(v_i)/(v_i X(0)) - 1 as C h^-w, w fitted freely over h >= MARK_FROM,
+    and over the upper and lower halves of that range (a drifting w: not yet a power)."""
+    h, mark = np.asarray(h, dtype=float), np.asarray(mark, dtype=float)
+    sel = h >= MARK_FROM
+    if not sel.any() or not (np.all(mark[sel] > 0) or np.all(mark[sel] < 0)):
+        return {"reason": f"the mark changes sign (or is absent) below h = {h[-1]:g}"}
+    hs, ms = h[sel], np.abs(mark[sel])
+    mid = math.sqrt(hs[0] * hs[-1])
+    try:
+        fits = [fit_power_law(hs, ms, lo, hi) for lo, hi in
+                ((hs[0], hs[-1]), (hs[0], mid), (mid, hs[-1]))]
+    except FitError as exc:
+        return {"reason": str(exc)}
+    whole = fits[0]
+    return {"C": float(np.sign(mark[sel][-1]) * whole.prefactor), "w": -whole.exponent,
+            "w_err": whole.stat_err, "w_halves": [-fits[1].exponent, -fits[2].exponent],
+            "h_range": [float(hs[0]), float(hs[-1])], "points": whole.points}
+
+
 def validation(p: float, v_i: float, measured: dict) -> dict:
     """The time-domain study's peaks (``measured``: verification/measure/depth.observe) against
     the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable holds
-    the time domain's step error and the impulse's own nonlinear mark together."""
+    the time domain's step error and the impulse's own nonlinear mark together; ``mark``: the
+    ratio minus one at each grain and its form (``mark_form``)."""
     obs = measured["obs"]["base"]
-    out = {"v_i": v_i, "N": measured["scene"].N, "max_rel_diff": {}, "grains": {}}
+    out = {"v_i": v_i, "N": measured["scene"].N, "max_rel_diff": {}, "grains": {}, "mark": {}}
     h_all = []
     for name in VALIDATED:
         h, x = obs.series(name, "first")
         keep = np.asarray(h) >= 10
         h, x = np.asarray(h)[keep].astype(np.int64), np.asarray(x)[keep]
-        deep_x = linear_peaks(p, h)[name] * v_i
-        out["max_rel_diff"][name] = float(np.max(np.abs(x / deep_x - 1.0)))
+        mark = x / (linear_peaks(p, h)[name] * v_i) - 1.0
+        out["max_rel_diff"][name] = float(np.max(np.abs(mark)))
         out["grains"][name] = int(len(h))
+        out["mark"][name] = {"h": h.tolist(), "value": mark.tolist(), "form": mark_form(h, mark)}
         h_all += list(h)
     out["h_checked"] = [int(min(h_all)), int(max(h_all))]
     return out
