@@ -72,6 +72,17 @@ class DeepSeries:
         return {"p": self.p, "wall_s": self.wall_s, "peaks": peaks}
 
 
+def decade_pulses(prop: Propagator, depths, factor=None):
+    """The pulses at increasing ``depths``, one node set (one recursion) per decade: a node
+    set resolves depths whose omega_h differ by a decade's worth, not more."""
+    depths = np.asarray(depths, dtype=np.int64)
+    decade = np.floor(np.log10(depths) + 1e-9).astype(int)
+    for d in np.unique(decade):
+        group = prop.group(depths[decade == d], factor=factor)
+        for i in range(len(group.depths)):
+            yield group.pulse(i)
+
+
 def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
                 propagator: Propagator | None = None, progress=None,
                 lobes: bool = True, factor=None, h_min: float = H_MIN) -> DeepSeries:
@@ -85,21 +96,17 @@ def deep_series(p: float, h_max: float = 1e12, per_decade: int = PER_DECADE,
     prop = propagator or Propagator.of(p, h0=None, h_max=float(grid[-1]))
     t1 = time.perf_counter()
     peaks, lobe_list, lobe_failed = [], [], []
-    decade = np.floor(np.log10(grid) + 1e-9).astype(int)
-    for d in np.unique(decade):  # one node set (one recursion) per decade of depths
-        group = prop.group(grid[decade == d], factor=factor)
-        for i in range(len(group.depths)):
-            pulse = group.pulse(i)
-            peaks.append(leading_peaks(pulse))
-            try:
-                lobe = leading_lobe(pulse, peaks[-1].s_v_max) if lobes else None
-            except TransformFailure as exc:  # N_lead alone is lost at this depth, not A, v, T
-                lobe_failed.append((int(group.depths[i]), str(exc)))
-                lobe = None
-            if lobe is not None:  # None: the lobe still touches the top grain
-                lobe_list.append(lobe)
-            if progress:
-                progress(len(peaks), len(grid))
+    for pulse in decade_pulses(prop, grid, factor):
+        peaks.append(leading_peaks(pulse))
+        try:
+            lobe = leading_lobe(pulse, peaks[-1].s_v_max) if lobes else None
+        except TransformFailure as exc:  # N_lead alone is lost at this depth, not A, v, T
+            lobe_failed.append((pulse.h, str(exc)))
+            lobe = None
+        if lobe is not None:  # None: the lobe still touches the top grain
+            lobe_list.append(lobe)
+        if progress:
+            progress(len(peaks), len(grid))
     t2 = time.perf_counter()
     arr = {name: np.array([getattr(pk, name) for pk in peaks]) for name in OBSERVABLES}
     err = {"A_max": np.array([pk.err_A for pk in peaks]) / np.abs(arr["A_max"]),

@@ -176,6 +176,7 @@ class Ladder:
 
 def ladder(p: float, v_i: float, depths, h0s=(512, 1024, 2048)) -> Ladder:
     """The hybrid's mark at ``depths`` (each deeper than every h0) for each h0 (module doc)."""
+    from numerics.deep_study import decade_pulses
     from numerics.pulse_peaks import leading_peaks
 
     check_input(p, v_i)
@@ -191,8 +192,8 @@ def ladder(p: float, v_i: float, depths, h0s=(512, 1024, 2048)) -> Ladder:
     for h0 in h0s:
         rec = top_record(p, v_i, h0)
         nonlin.append(rec.nonlinearity)
-        group = prop.group(depths, factor=injected_factor(rec, prop))
-        peaks = [leading_peaks(group.pulse(i)) for i in range(len(depths))]
+        pulses = decade_pulses(prop, depths, injected_factor(rec, prop))
+        peaks = [leading_peaks(pulse) for pulse in pulses]
         for k in PEAKS:
             marks[k].append([getattr(a, k) / getattr(b, k) - 1
                              for a, b in zip(peaks, linear, strict=True)])

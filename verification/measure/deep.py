@@ -17,7 +17,13 @@ import time
 
 import numpy as np
 
-from numerics.deep_study import OBSERVABLES, DeepSeries, check_h_max, deep_series
+from numerics.deep_study import (
+    OBSERVABLES,
+    DeepSeries,
+    check_h_max,
+    decade_pulses,
+    deep_series,
+)
 from numerics.propagator import Propagator, check_input, matching_depth
 from numerics.pulse_peaks import leading_peaks
 from store.cache import json_safe
@@ -147,8 +153,8 @@ VALIDATED = ("A_max", "v_max")  # the peaks compared with the time domain, per u
 def linear_peaks(p: float, depths) -> dict:
     """{A_max, v_max: array} of the linear chain per unit impulse at integer ``depths``."""
     depths = np.asarray(depths, dtype=np.int64)
-    group = Propagator.of(p, h0=None, h_max=float(depths.max())).group(depths)
-    peaks = [leading_peaks(group.pulse(i)) for i in range(len(depths))]
+    prop = Propagator.of(p, h0=None, h_max=float(depths.max()))
+    peaks = [leading_peaks(pulse) for pulse in decade_pulses(prop, depths)]
     return {name: np.array([getattr(pk, name) for pk in peaks]) for name in VALIDATED}
 
 
