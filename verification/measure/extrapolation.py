@@ -82,6 +82,13 @@ def _linear(h, k, ws):
     return coef, ssr, cov
 
 
+def _ssr(h, k, ws) -> float:
+    """The residual sum of squares of ``_linear`` alone (the searches' objective)."""
+    A = np.column_stack([np.ones_like(h)] + [h ** (-w) for w in ws])
+    r = k - A @ np.linalg.lstsq(A, k, rcond=None)[0]
+    return float(r @ r)
+
+
 def w_min(h) -> float:
     """The smallest correction exponent the range resolves: w ln(h_hi/h_lo) = 1."""
     return 1.0 / math.log(float(h[-1]) / float(h[0]))
@@ -94,7 +101,7 @@ def free_w_fit(h, k, terms: int = 1) -> tuple[float, float, float, float]:
 
     def ssr(lw: float) -> float:
         w = math.exp(lw)
-        return _linear(scale, k, [(j + 1) * w for j in range(terms)])[1]
+        return _ssr(scale, k, [(j + 1) * w for j in range(terms)])
 
     bounds = tuple(math.log(b) for b in W_BOUNDS)
     best = minimize_scalar(ssr, bounds=bounds, method="bounded", options={"xatol": 1e-10})
@@ -119,13 +126,13 @@ def two_power_fit(h, k) -> tuple[float, list[float]]:
         return [w1, min(max(ws[1], w1 + lo), W_MAX)]
 
     def ssr(lws) -> float:
-        return _linear(scale, k, clip(np.exp(lws)))[1]
+        return _ssr(scale, k, clip(np.exp(lws)))
 
     grid = np.geomspace(lo, W_MAX, 30)
     start = min(((a, b) for i, a in enumerate(grid) for b in grid[i + 1:] if b >= a + lo),
-                key=lambda ab: _linear(scale, k, ab)[1])
+                key=lambda ab: _ssr(scale, k, ab))
     res = minimize(ssr, np.log(start), method="Nelder-Mead",
-                   options={"xatol": 1e-9, "fatol": 1e-40, "maxiter": 4000})
+                   options={"xatol": 1e-7, "fatol": 1e-40, "maxiter": 2000})
     ws = clip(np.exp(res.x))
     return float(_linear(scale, k, ws)[0][0]), [float(w) for w in ws]
 
