@@ -4,8 +4,9 @@ p = 1, 1.25, 1.5, 2, 2.5, 3, 4, 6 at v_i = 1e-3 and 0.1, N = 1e5 by default.
 For each scene: the time-domain observables (verification/measure/depth.observe: pefrl, the
 plan's step) and the deep propagator's linear peaks times v_i at the same grains
 (verification/measure/deep.validation): the largest relative difference of A_max and v_max,
-which is the impulse's own mark plus the time domain's step error, and the mark's form
-C h^-w fitted freely.  Prints one row per scene and writes the documents as JSON.
+which is the impulse's own mark plus the time domain's step error, the same with the time
+domain extrapolated to dt -> 0 (the mark alone), and the mark's form C h^-w fitted freely.
+Prints one row per scene and writes the documents as JSON.
 
     python benchmarks/deep_validation.py [--N 100000] [--p 1,1.5] [--vi 1e-3,0.1] --out FILE
 """
@@ -42,9 +43,10 @@ def main() -> None:
             d, f = doc["max_rel_diff"], doc["mark"]["v_max"]["form"]
             form = (f"v mark {f['C']:+.3g} h^-({f['w']:.3f} +- {f['w_err']:.3f}), halves "
                     f"{f['w_halves'][0]:.3f} {f['w_halves'][1]:.3f}" if "w" in f else f["reason"])
+            d0 = doc["max_rel_diff_dt0"]
             print(f"p = {p:g}, v_i = {v_i:g}, grains {doc['h_checked']}: max rel diff "
-                  f"A {d['A_max']:.2e} v {d['v_max']:.2e}; {form} ({doc['wall_s']:.0f} s)",
-                  flush=True)
+                  f"A {d['A_max']:.2e} v {d['v_max']:.2e}, dt -> 0: A {d0['A_max']:.2e} "
+                  f"v {d0['v_max']:.2e}; {form} ({doc['wall_s']:.0f} s)", flush=True)
     if args.out:
         with open(args.out, "w") as fh:
             json.dump({"N": args.N, "scenes": docs}, fh, indent=1)

@@ -105,6 +105,22 @@ def asymptotic_rows(depth: dict) -> list[dict]:
     return rows
 
 
+def validation_rows(depth: dict) -> list[dict]:
+    """One row per (p, v_i) of the deep study's check against the time-domain chain: grains
+    checked, the largest relative differences of A_max and v_max, and the mark's form."""
+    rows = []
+    for v in depth.get("validation", []):
+        if "failed" in v:
+            rows.append({"p": v["p"], "v_i": v["v_i"], "N": v["N"], "failed": v["failed"]})
+            continue
+        forms = {k: v["mark"][k]["form"] for k in ("A_max", "v_max")}
+        rows.append({"p": v["p"], "v_i": v["v_i"], "N": v["N"], "h": v["h_checked"],
+                     "A_max": v["max_rel_diff"]["A_max"], "v_max": v["max_rel_diff"]["v_max"],
+                     "A_max_dt0": v["max_rel_diff_dt0"]["A_max"],
+                     "v_max_dt0": v["max_rel_diff_dt0"]["v_max"], "form": forms})
+    return rows
+
+
 def change_rows(bundle) -> list[dict]:
     """Each exponent claim: its verdict at the paper's depth, as h -> infinity and the final
     one (verification/decide/final.py)."""
@@ -144,7 +160,16 @@ def _nearest_counts(rows: list[dict]) -> dict:
 
 
 def write_tables(bundle, folder: pathlib.Path) -> list[str]:
-    """data/depth_asymptotic.csv and data/depth_verdict_changes.csv."""
+    """data/depth_asymptotic.csv, data/depth_verdict_changes.csv, data/depth_validation.csv."""
+    checks = F.write_csv(folder, "depth_validation",
+                         ["p", "v_i", "N", "h_first", "h_last", "max_rel_diff_A_max",
+                          "max_rel_diff_v_max", "dt0_A_max", "dt0_v_max", "mark_v_max_C",
+                          "mark_v_max_w"],
+                         [[r["p"], r["v_i"], r["N"], *r.get("h", ["", ""]), r.get("A_max", ""),
+                           r.get("v_max", ""), r.get("A_max_dt0", ""), r.get("v_max_dt0", ""),
+                           r.get("form", {}).get("v_max", {}).get("C", ""),
+                           r.get("form", {}).get("v_max", {}).get("w", "")]
+                          for r in validation_rows(bundle.depth)])
     asym = F.write_csv(folder, "depth_asymptotic",
                        ["p", "observable", "X_inf", "err", "method",
                         *(f"theory_{w}" for w in THEORIES), *(f"z_{w}" for w in THEORIES)],
@@ -156,4 +181,4 @@ def write_tables(bundle, folder: pathlib.Path) -> list[str]:
                            "evidence"],
                           [[c["id"], c["at_depth"], c["asymptotic"], c["evidence"]]
                            for c in change_rows(bundle)])
-    return [asym, changes]
+    return [asym, changes, checks]

@@ -336,6 +336,7 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "depth": getattr(bundle, "depth", None),
         "depth_rows": depth_rows,
         "depth_changes": D.change_rows(bundle) if getattr(bundle, "depth", None) else [],
+        "depth_checks": D.validation_rows(bundle.depth) if getattr(bundle, "depth", None) else [],
         "depth_found": D.synthesis(bundle) if getattr(bundle, "depth", None) else None,
         "counts": _verdict_counts(bundle), "total": len(claims),
         "figs": figs, "exponent_rows": exponent_rows(bundle), "wp": wp, "wp_note": wp_note,

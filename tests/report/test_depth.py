@@ -24,12 +24,24 @@ def study(p, shift):
                          for n in OBS}}
 
 
+def check(p, v_i):
+    """A validation document (verification/measure/deep.validation's shape)."""
+    form = {"C": 0.08, "w": 0.13, "w_err": 0.001, "w_halves": [0.12, 0.14],
+            "h_range": [100.0, 4000.0], "points": 20}
+    return {"p": p, "v_i": v_i, "N": 4000, "h_checked": [10, 1957],
+            "max_rel_diff": {"A_max": 0.03, "v_max": 0.06},
+            "max_rel_diff_dt0": {"A_max": 0.031, "v_max": 0.061},
+            "mark": {k: {"h": [], "value": [], "form": form} for k in ("A_max", "v_max")}}
+
+
 @pytest.fixture
 def bundle():
     depth = {"N": 8000, "requested_N": 100000, "v_i": 1e-3, "p": [1.5, 2.0, 3.0],
              "studies": {"1.5": study(1.5, 0.0), "2": study(2.0, -0.05),
                          "3": {"failed": "energy drift", "scene": {"p": 3.0, "N": 8000}}},
-             "reused": 1, "total": 3, "wall_s": 1.0}
+             "reused": 1, "total": 3, "wall_s": 1.0,
+             "validation": [check(1.5, 0.1), {"p": 2.0, "v_i": 0.1, "N": 4000,
+                                              "scene": {}, "failed": "energy drift"}]}
     claims = [{"id": "eq10", "verdict": "holds",
                "asymptotic": {"verdict": "regime-limited", "evidence": "ev"}},
               {"id": "eq4", "verdict": "holds"}]
@@ -61,5 +73,11 @@ def test_tables_and_synthesis_come_from_the_bundle(tmp_path, bundle):
     assert found["follows"] == {w: 2 * len(OBS) for w in THEORIES} | {"points": 2 * len(OBS)}
     written = D.write_tables(bundle, tmp_path)
     assert [w.split("/")[-1] for w in written] == ["depth_asymptotic.csv",
-                                                   "depth_verdict_changes.csv"]
+                                                   "depth_verdict_changes.csv",
+                                                   "depth_validation.csv"]
     assert len((tmp_path / written[0]).read_text().splitlines()) == 1 + 2 * len(OBS)
+    checks = list(csv.DictReader((tmp_path / written[2]).read_text().splitlines()))
+    assert [r["p"] for r in checks] == ["1.5", "2.0"]  # the failed check has its row
+    assert checks[0]["dt0_v_max"] == "0.061" and checks[0]["mark_v_max_w"] == "0.13"
+    rows = D.validation_rows(bundle.depth)
+    assert rows[1]["failed"] == "energy drift" and rows[0]["form"]["v_max"]["w"] == 0.13

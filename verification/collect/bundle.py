@@ -39,6 +39,7 @@ from verification.decide.final import with_final
 from verification.decide.regimes import beyond, map_against_claims, regime_runs
 from verification.decide.verdicts import asymptotic_results, with_asymptotic
 from verification.measure.lammps_check import engine_key
+from verification.runs.depth_studies import validations
 from verification.runs.sweep import DEFAULT_P, DEFAULT_VI, sweep
 
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
@@ -56,6 +57,8 @@ SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 # the depth studies: the deep propagator to h = 1e12 in the full report (verification/measure/
 # deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about 1 s a p)
 QUICK_H_MAX = 1e5
+VALIDATION_N = {False: 4000, True: 1000}  # (quick:) the time-domain chains the deep study is
+VALIDATION_VI = (1e-3, 0.1)  # held against, at every recorded grain, at both impulses
 DEPTH_KEEP = ("scene", "method", "h_max", "correction_exponent", "local", "asymptotic", "theory",
               "verdicts", "peaks", "wall_s", "cached", "failed")  # of each study, for the report
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
@@ -134,14 +137,17 @@ def depth_document(audit: dict, quick: bool, executor: Executor, cache: Cache,
     h_max = QUICK_H_MAX if quick else H_MAX
     answers, docs = asymptotic_results(requests, executor=executor, cache=cache,
                                        progress=progress, method="deep", h_max=h_max)
+    checks = validations(sorted(docs), VALIDATION_VI, VALIDATION_N[quick], executor=executor,
+                         cache=cache)
     by_id = {r["id"]: r for r in audit["claims"]}
     return json_safe({
-        "method": "deep", "h_max": h_max, "N": None, "v_i": 0.0,
+        "method": "deep", "h_max": h_max, "N": None, "v_i": 0.0, "validation": checks,
         "p": sorted(docs), "claims": answers,
         "studies": {f"{p:g}": {k: d[k] for k in DEPTH_KEEP if k in d} for p, d in docs.items()},
         "changes": [{"id": cid, "at_depth": by_id[cid]["verdict"], "asymptotic": a["verdict"]}
                     for cid, a in answers.items()],
-        "reused": sum(bool(d.get("cached")) for d in docs.values()), "total": len(docs),
+        "reused": sum(bool(d.get("cached")) for d in [*docs.values(), *checks]),
+        "total": len(docs) + len(checks),
         "run_s": sum(d.get("wall_s", 0.0) for d in docs.values() if not d.get("cached")),
         "wall_s": time.perf_counter() - start})
 

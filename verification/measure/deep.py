@@ -167,7 +167,7 @@ def mark_form(h, mark) -> dict:
     h, mark = np.asarray(h, dtype=float), np.asarray(mark, dtype=float)
     sel = h >= MARK_FROM
     if not sel.any() or not (np.all(mark[sel] > 0) or np.all(mark[sel] < 0)):
-        return {"reason": f"the mark changes sign (or is absent) below h = {h[-1]:g}"}
+        return {"reason": "changes sign"}
     hs, ms = h[sel], np.abs(mark[sel])
     mid = math.sqrt(hs[0] * hs[-1])
     try:
@@ -183,18 +183,34 @@ def mark_form(h, mark) -> dict:
 
 def validation(p: float, v_i: float, measured: dict) -> dict:
     """The time-domain study's peaks (``measured``: verification/measure/depth.observe) against
-    the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable holds
-    the time domain's step error and the impulse's own nonlinear mark together; ``mark``: the
-    ratio minus one at each grain and its form (``mark_form``)."""
-    obs = measured["obs"]["base"]
-    out = {"v_i": v_i, "N": measured["scene"].N, "max_rel_diff": {}, "grains": {}, "mark": {}}
-    h_all = []
+    the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable (the
+    time domain's step error and the impulse's own nonlinear mark together) and
+    ``max_rel_diff_dt0`` with the time domain extrapolated to dt -> 0 from dt and dt/2
+    (Richardson at the integrator's order): what is left there is the impulse's mark, its
+    value at each grain and its form (``mark_form``) in ``mark``."""
+    from numerics.integrators import INTEGRATORS
+
+    order = INTEGRATORS[measured["plan"].integrator].order
+    series = {}
     for name in VALIDATED:
-        h, x = obs.series(name, "first")
+        h, x = measured["obs"]["base"].series(name, "first")
+        h_half, x_half = measured["obs"]["dt"].series(name, "first")
+        if list(h) != list(h_half):
+            raise ValueError(f"{name}: the dt and dt/2 runs read different grains")
         keep = np.asarray(h) >= 10
-        h, x = np.asarray(h)[keep].astype(np.int64), np.asarray(x)[keep]
-        mark = x / (linear_peaks(p, h)[name] * v_i) - 1.0
-        out["max_rel_diff"][name] = float(np.max(np.abs(mark)))
+        x, x_half = np.asarray(x)[keep], np.asarray(x_half)[keep]
+        x0 = x_half + (x_half - x) / (2**order - 1)
+        series[name] = np.asarray(h)[keep].astype(np.int64), x, x0
+    grains = np.unique(np.concatenate([h for h, _, _ in series.values()]))
+    linear = linear_peaks(p, grains)  # one propagator run for every grain of both series
+    out = {"v_i": v_i, "N": measured["scene"].N, "order": order, "max_rel_diff": {},
+           "max_rel_diff_dt0": {}, "grains": {}, "mark": {}}
+    h_all = []
+    for name, (h, x, x0) in series.items():
+        deep_x = linear[name][np.searchsorted(grains, h)] * v_i
+        mark = x0 / deep_x - 1.0
+        out["max_rel_diff"][name] = float(np.max(np.abs(x / deep_x - 1.0)))
+        out["max_rel_diff_dt0"][name] = float(np.max(np.abs(mark)))
         out["grains"][name] = int(len(h))
         out["mark"][name] = {"h": h.tolist(), "value": mark.tolist(), "form": mark_form(h, mark)}
         h_all += list(h)

@@ -59,15 +59,29 @@ def cached_deep(p: float, h_max: float = deep.H_MAX, cache=None, progress=None) 
 VALIDATION_JOB = "depth-validation"
 
 
-def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
+def validation_job(p: float, v_i: float, N: int, progress=None) -> dict:
     """The deep study's check against the time-domain chain of N grains at v_i (the time
     domain's runs and the propagator at its grains: verification/measure/deep.validation)."""
     from verification.measure.depth import observe
 
-    def compute() -> dict:
-        return json_safe(deep.validation(p, v_i, observe(p, v_i, N, progress=progress)))
+    return json_safe(deep.validation(p, v_i, observe(p, v_i, N, progress=progress)))
 
-    return _cached(cache, VALIDATION_JOB, compute, p=float(p), v_i=float(v_i), N=int(N))
+
+def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
+    """``validation_job`` through the cache."""
+    return _cached(cache, VALIDATION_JOB, lambda: validation_job(p, v_i, N, progress),
+                   p=float(p), v_i=float(v_i), N=int(N))
+
+
+def validations(ps, v_is, N: int, executor=None, cache=None, progress=None) -> list[dict]:
+    """``validation_job`` for every (p, v_i), in parallel and cached, in grid order; each
+    document carries its p (a failed point: its scene and reason)."""
+    check_length(N)
+    points = [Point(dict(p=float(p), v_i=float(v), N=int(N)), (float(p), float(v), int(N)))
+              for p in sorted({float(x) for x in ps}) for v in sorted({float(x) for x in v_is})]
+    outcomes = run_grid(VALIDATION_JOB, validation_job, points, executor, cache, progress)
+    return [pt.key | o.result | {"cached": o.cached}
+            for pt, o in zip(points, outcomes, strict=True)]
 
 
 def deep_studies(ps, h_max: float = deep.H_MAX, executor=None, cache=None,
