@@ -181,16 +181,8 @@ def mark_form(h, mark) -> dict:
             "h_range": [float(hs[0]), float(hs[-1])], "points": whole.points}
 
 
-def validation(p: float, v_i: float, measured: dict) -> dict:
-    """The time-domain study's peaks (``measured``: verification/measure/depth.observe) against
-    the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable (the
-    time domain's step error and the impulse's own nonlinear mark together) and
-    ``max_rel_diff_dt0`` with the time domain extrapolated to dt -> 0 from dt and dt/2
-    (Richardson at the integrator's order): what is left there is the impulse's mark, its
-    value at each grain and its form (``mark_form``) in ``mark``."""
-    from numerics.integrators import INTEGRATORS
-
-    order = INTEGRATORS[measured["plan"].integrator].order
+def _validated_series(measured: dict, order: int) -> dict:
+    """{observable: (grains >= 10, x at dt, x extrapolated to dt -> 0)} of a time-domain study."""
     series = {}
     for name in VALIDATED:
         h, x = measured["obs"]["base"].series(name, "first")
@@ -201,8 +193,31 @@ def validation(p: float, v_i: float, measured: dict) -> dict:
         x, x_half = np.asarray(x)[keep], np.asarray(x_half)[keep]
         x0 = x_half + (x_half - x) / (2**order - 1)
         series[name] = np.asarray(h)[keep].astype(np.int64), x, x0
-    grains = np.unique(np.concatenate([h for h, _, _ in series.values()]))
-    linear = linear_peaks(p, grains)  # one propagator run for every grain of both series
+    return series
+
+
+def validation_grains(measured: dict) -> np.ndarray:
+    """The grains ``validation`` reads the deep propagator at (for ``linear_peaks``)."""
+    series = _validated_series(measured, 1)
+    return np.unique(np.concatenate([h for h, _, _ in series.values()]))
+
+
+def validation(p: float, v_i: float, measured: dict, linear=None) -> dict:
+    """The time-domain study's peaks (``measured``: verification/measure/depth.observe) against
+    the deep propagator's times v_i at the same grains: ``max_rel_diff`` per observable (the
+    time domain's step error and the impulse's own nonlinear mark together) and
+    ``max_rel_diff_dt0`` with the time domain extrapolated to dt -> 0 from dt and dt/2
+    (Richardson at the integrator's order): what is left there is the impulse's mark, its
+    value at each grain and its form (``mark_form``) in ``mark``.  ``linear``: (grains,
+    linear_peaks there), computed once for studies that share their grains."""
+    from numerics.integrators import INTEGRATORS
+
+    order = INTEGRATORS[measured["plan"].integrator].order
+    series = _validated_series(measured, order)
+    if linear is None:  # one propagator run for every grain of both series
+        grains = validation_grains(measured)
+        linear = grains, linear_peaks(p, grains)
+    grains, linear = linear
     out = {"v_i": v_i, "N": measured["scene"].N, "order": order, "max_rel_diff": {},
            "max_rel_diff_dt0": {}, "grains": {}, "mark": {}}
     h_all = []

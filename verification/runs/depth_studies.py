@@ -4,6 +4,8 @@ from the deep propagator (``cached_deep``), and a grid over p of either (``studi
 
 from __future__ import annotations
 
+import numpy as np
+
 from numerics import budget
 from numerics.planner import make_plan
 from numerics.purpose import DEPTH_STUDY
@@ -73,28 +75,29 @@ def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -
                    p=float(p), v_i=float(v_i), N=int(N))
 
 
+def validations_job(p: float, v_is: tuple, N: int) -> dict:
+    """``validation`` at every v_i of ``v_is`` on chains of N grains, the deep propagator run
+    once for the grains they share: {"checks": [document per v_i]}."""
+    from verification.measure.depth import observe
+
+    measured = [observe(p, v, N) for v in v_is]
+    grains = np.unique(np.concatenate([deep.validation_grains(m) for m in measured]))
+    linear = grains, deep.linear_peaks(p, grains)
+    return {"checks": [json_safe(deep.validation(p, v, m, linear))
+                       for v, m in zip(v_is, measured, strict=True)]}
+
+
 def validations(ps, v_is, N: int, executor=None, cache=None, progress=None) -> list[dict]:
-    """``validation_job`` for every (p, v_i), in parallel and cached, in grid order; each
-    document carries its p (a failed point: its scene and reason)."""
+    """``validations_job`` for every p, in parallel and cached, in grid order; each document
+    carries its p and v_i (a failed p: a record per v_i with its scene and reason)."""
     check_length(N)
-    points = [Point(dict(p=float(p), v_i=float(v), N=int(N)), (float(p), float(v), int(N)))
-              for p in sorted({float(x) for x in ps}) for v in sorted({float(x) for x in v_is})]
-    outcomes = run_grid(VALIDATION_JOB, validation_job, points, executor, cache, progress)
-    return [pt.key | o.result | {"cached": o.cached}
-            for pt, o in zip(points, outcomes, strict=True)]
-
-
-def deep_studies(ps, h_max: float = deep.H_MAX, executor=None, cache=None,
-                 progress=None) -> dict:
-    """{p: deep study document} for every p, in parallel and cached as ``studies``."""
-    from numerics.deep_study import check_h_max
-    from numerics.propagator import check_input
-
-    check_h_max(h_max)
-    ps = sorted({float(p) for p in ps})
-    for p in ps:  # bad input refused before any work
-        check_input(p, 1.0)
-    points = [Point(dict(p=p, h_max=float(h_max)), (p, float(h_max))) for p in ps]
-    outcomes = run_grid(DEEP_JOB, deep.deep_job, points, executor, cache, progress)
-    return {p: o.result | {"cached": o.cached} for p, o in zip(ps, outcomes, strict=True)}
-
+    v_is = tuple(sorted({float(v) for v in v_is}))
+    points = [Point(dict(p=float(p), v_i=list(v_is), N=int(N)), (float(p), v_is, int(N)))
+              for p in sorted({float(x) for x in ps})]
+    outcomes = run_grid(VALIDATION_JOB + "-pair", validations_job, points, executor, cache,
+                        progress)
+    out = []
+    for pt, o in zip(points, outcomes, strict=True):
+        docs = o.result.get("checks") or [o.result | {"v_i": v} for v in v_is]
+        out += [{"p": pt.key["p"], "N": pt.key["N"]} | d | {"cached": o.cached} for d in docs]
+    return out
