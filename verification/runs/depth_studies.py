@@ -101,3 +101,19 @@ def validations(ps, v_is, N: int, executor=None, cache=None, progress=None) -> l
         docs = o.result.get("checks") or [o.result | {"v_i": v} for v in v_is]
         out += [{"p": pt.key["p"], "N": pt.key["N"]} | d | {"cached": o.cached} for d in docs]
     return out
+
+
+def deep_studies(ps, h_max: float = deep.H_MAX, executor=None, cache=None,
+                 progress=None) -> dict:
+    """{p: deep study document} for every p, in parallel and cached as ``studies``."""
+    from numerics.deep_study import check_h_max
+    from numerics.propagator import check_input
+
+    check_h_max(h_max)
+    ps = sorted({float(p) for p in ps})
+    for p in ps:  # bad input refused before any work
+        check_input(p, 1.0)
+    points = [Point(dict(p=p, h_max=float(h_max)), (p, float(h_max))) for p in ps]
+    outcomes = run_grid(DEEP_JOB, deep.deep_job, points, executor, cache, progress)
+    return {p: o.result | {"cached": o.cached} for p, o in zip(ps, outcomes, strict=True)}
+
