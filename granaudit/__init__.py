@@ -19,6 +19,13 @@ The subcommands are the modules of granaudit.commands (granaudit/cli.py dispatch
 from __future__ import annotations
 
 import importlib
+import os
+
+# One BLAS thread per process, unless the user says otherwise: granaudit's matrices are small
+# (a pulse's 160 times x 2049 frequency nodes) and its parallelism is across processes (the
+# grid runner), so OpenBLAS's own threads only contend: on a loaded 2-core machine a deep
+# study at p = 1 took 5.6 s with them and 1.4 s without.  Set before numpy is first loaded.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 API = {  # name -> the module it lives in (verification/collect/bundle.py etc.)
     "Scene": "numerics.scene",

@@ -8,6 +8,8 @@ import os
 
 from hypothesis import HealthCheck, settings
 
+import granaudit  # noqa: F401  (before numpy: one BLAS thread per process, granaudit/__init__.py)
+
 settings.register_profile(
     "ci", derandomize=True, max_examples=25, deadline=None, print_blob=True,
     suppress_health_check=[HealthCheck.too_slow],
