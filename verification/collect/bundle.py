@@ -39,7 +39,7 @@ from verification.decide.final import with_final
 from verification.decide.regimes import beyond, map_against_claims, regime_runs
 from verification.decide.verdicts import asymptotic_results, with_asymptotic
 from verification.measure.lammps_check import engine_key
-from verification.runs.depth_studies import validations
+from verification.runs.depth_studies import cached_ladder, validations
 from verification.runs.sweep import DEFAULT_P, DEFAULT_VI, sweep
 
 FIG_P, FIG_VI = 1.5, 0.1  # the paper's Figs. 1 and 2: Hertzian chain, v_i = 0.1
@@ -59,6 +59,8 @@ SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 QUICK_H_MAX = 1e5
 VALIDATION_N = {False: 4000, True: 1000}  # (quick:) the time-domain chains the deep study is
 VALIDATION_VI = (1e-3, 0.1)  # held against, at every recorded grain, at both impulses
+LADDER = dict(p=1.5, v_i=0.1, depths=(10**5,), h0s=(128, 256, 512))  # the finite impulse
+# carried below h0 by the linear transfer: how its error falls with h0 (about 4 s)
 DEPTH_KEEP = ("scene", "method", "h_max", "correction_exponent", "local", "asymptotic", "theory",
               "verdicts", "peaks", "wall_s", "cached", "failed")  # of each study, for the report
 HANKEL_P = (1.0, 1.0 + 1e-8, 1.5, 3.0, 10.0, 1e3, 1e6, 1e12)  # benchmarks/hankel_speed.py
@@ -139,9 +141,11 @@ def depth_document(audit: dict, quick: bool, executor: Executor, cache: Cache,
                                        progress=progress, method="deep", h_max=h_max)
     checks = validations(sorted(docs), VALIDATION_VI, VALIDATION_N[quick], executor=executor,
                          cache=cache)
+    ladder = cached_ladder(**LADDER, cache=cache)
     by_id = {r["id"]: r for r in audit["claims"]}
     return json_safe({
         "method": "deep", "h_max": h_max, "N": None, "v_i": 0.0, "validation": checks,
+        "ladder": ladder,
         "p": sorted(docs), "claims": answers,
         "studies": {f"{p:g}": {k: d[k] for k in DEPTH_KEEP if k in d} for p, d in docs.items()},
         "changes": [{"id": cid, "at_depth": by_id[cid]["verdict"], "asymptotic": a["verdict"]}

@@ -75,6 +75,23 @@ def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -
                    p=float(p), v_i=float(v_i), N=int(N))
 
 
+LADDER_JOB = "finite-impulse-ladder"
+
+
+def ladder_job(p: float, v_i: float, depths: tuple, h0s: tuple) -> dict:
+    """numerics/finite_impulse.ladder as a document: the finite impulse carried below h0 by
+    the linear transfer, for each h0, and what the ladder says of its error."""
+    from numerics.finite_impulse import ladder
+
+    return json_safe(ladder(p, v_i, depths, h0s).to_dict())
+
+
+def cached_ladder(p: float, v_i: float, depths: tuple, h0s: tuple, cache=None) -> dict:
+    """``ladder_job`` through the cache."""
+    return _cached(cache, LADDER_JOB, lambda: ladder_job(p, v_i, depths, h0s), p=float(p),
+                   v_i=float(v_i), depths=[int(h) for h in depths], h0s=[int(h) for h in h0s])
+
+
 def validations_job(p: float, v_is: tuple, N: int) -> dict:
     """``validation`` at every v_i of ``v_is`` on chains of N grains, the deep propagator run
     once for the grains they share: {"checks": [document per v_i]}."""
