@@ -99,5 +99,12 @@ def run(args) -> int:
         v = doc["validation"]
         print(f"validated against the time domain (N = {v['N']}, v_i = {v['v_i']:g}, grains "
               f"{v['h_checked'][0]}..{v['h_checked'][1]}): max relative difference "
-              + ", ".join(f"{k} {x:.2g}" for k, x in v["max_rel_diff"].items()))
+              + ", ".join(f"{k} {x:.2g}" for k, x in v["max_rel_diff"].items())
+              + "; with dt -> 0 " + ", ".join(f"{k} {x:.2g}"
+                                               for k, x in v["max_rel_diff_dt0"].items()))
+        form = v["mark"]["v_max"]["form"]
+        if "w" in form:  # the impulse's mark X(v_i)/(v_i X(0)) - 1, fitted freely
+            print(f"the impulse's mark on v_max: {form['C']:.3g} h^-({form['w']:.3f} +- "
+                  f"{form['w_err']:.3f}) over h = {form['h_range'][0]:g}..{form['h_range'][1]:g}"
+                  f" (w {form['w_halves'][0]:.3f}, {form['w_halves'][1]:.3f} on its halves)")
     return failed(doc)

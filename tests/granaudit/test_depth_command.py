@@ -55,6 +55,10 @@ def test_auto_gives_the_deep_study_validated_on_the_time_domain(capsys, tmp_path
     # at v_i = 1e-6 the chain is linear to ~1e-6 and the time domain's step error is ~1e-6
     # (README: 6e-7 and 1.2e-6 at N = 8000): a propagator off by more than 1e-4 fails here
     assert max(v["max_rel_diff"].values()) < 1e-4, v
+    # with the time domain extrapolated to dt -> 0 what is left is the impulse's mark, ~v_i
+    assert max(v["max_rel_diff_dt0"].values()) < 1e-5, v["max_rel_diff_dt0"]
+    assert set(v["mark"]) == {"A_max", "v_max"}
+    assert len(v["mark"]["v_max"]["h"]) == len(v["mark"]["v_max"]["value"]) > 0
 
 
 @pytest.mark.parametrize("argv, words", [
