@@ -109,6 +109,8 @@ def validation_rows(depth: dict) -> list[dict]:
     """One row per (p, v_i) of the deep study's check against the time-domain chain: grains
     checked, the largest relative differences of A_max and v_max, and the mark's form."""
     rows = []
+    width = {doc["scene"]["p"]: doc["theory"]["leading_pulse"]["T_max"]
+             for doc in _done(depth).values()}  # the pulse's width exponent, beside the mark's
     for v in depth.get("validation", []):
         if "failed" in v:
             rows.append({"p": v["p"], "v_i": v["v_i"], "N": v["N"], "failed": v["failed"]})
@@ -117,7 +119,8 @@ def validation_rows(depth: dict) -> list[dict]:
         rows.append({"p": v["p"], "v_i": v["v_i"], "N": v["N"], "h": v["h_checked"],
                      "A_max": v["max_rel_diff"]["A_max"], "v_max": v["max_rel_diff"]["v_max"],
                      "A_max_dt0": v["max_rel_diff_dt0"]["A_max"],
-                     "v_max_dt0": v["max_rel_diff_dt0"]["v_max"], "form": forms})
+                     "v_max_dt0": v["max_rel_diff_dt0"]["v_max"], "form": forms,
+                     "width": width.get(v["p"], math.nan)})
     return rows
 
 
