@@ -73,3 +73,15 @@ def test_ladder_needs_three_steps_above_the_depths():
         ladder(P, VI, [1000], h0s=(256, 512))
     with pytest.raises(ValueError, match="three h0"):
         ladder(P, VI, [600], h0s=(128, 256, 1024))
+
+
+def test_the_record_s_tail_hardly_matters(record):
+    """The power tail beyond the record, fitted on its last half or its third quarter, moves
+    the carried v_max by < 1e-5 of itself even at h = 1e12 (omega_h T_record >> 1 there)."""
+    from numerics.pulse_peaks import leading_peaks
+
+    assert abs(record.tail[1] - record.tail_variant[1]) > 1e-3  # two different tails
+    prop = Propagator.of(P, h0=None, h_max=1e12)
+    v = [leading_peaks(prop.group([10**12], factor=injected_factor(record, prop, t)).pulse(0))
+         .v_max for t in (False, True)]
+    assert abs(v[1] / v[0] - 1) < 1e-5
