@@ -22,6 +22,7 @@ from theory.verdict import LATEX_COLOURS
 EVIDENCE_SENTENCE = 120  # characters of evidence in a summary sentence (cut at a clause)
 LINE_LATEX = 140  # characters of LaTeX source per displayed line of transcriptions
 QUIET = ("holds", "not-checkable", "needs-numerics")  # no finding: holds, or nothing to judge
+FINAL_FIELDS = ("at_depth", "asymptotic", "rests_on", "derivation_invalid")  # data/verdicts.csv
 VERDICT_COLORS = {verdict: name for verdict, (name, _) in LATEX_COLOURS.items()}
 
 
@@ -78,12 +79,20 @@ def _asymptotic(answer: dict | None) -> dict | None:
             "evidence": prose(answer["evidence"]), "summary": prose(answer.get("summary", ""))}
 
 
-def _final(c: dict) -> dict:
+def final_of(c: dict) -> dict:
     """The claim's final verdict (verification/decide/final.py); a bundle collected before
     the final verdicts existed: the verdict at the paper's depth."""
     return c.get("final") or {"verdict": c["verdict"], "rests_on": "the paper's depth",
                               "regime": c.get("correction") if c["verdict"] == "regime-limited"
                               else None}
+
+
+def verdict_table(claims: list[dict]) -> tuple[list[str], list[list]]:
+    """data/verdicts.csv: each claim's final verdict, the verdicts it rests on and the flag."""
+    head = ["claim", "paper_ref", "verdict", *FINAL_FIELDS, "correction", "evidence"]
+    return head, [[c["id"], c["paper_ref"], final_of(c)["verdict"],
+                   *(final_of(c).get(k) for k in FINAL_FIELDS), c["correction"] or "",
+                   c["evidence"]] for c in claims]
 
 
 def claim_rows(bundle) -> list[dict]:
@@ -94,7 +103,7 @@ def claim_rows(bundle) -> list[dict]:
         derivation = c["derivation"] or {}
         steps = derivation.get("steps", [])
         name = derivation.get("name")
-        final = _final(c)
+        final = final_of(c)
         detailed = final["verdict"] != "holds"
         shared = shown.get(name) if name and detailed else None
         if name and detailed and shared is None:
@@ -106,6 +115,7 @@ def claim_rows(bundle) -> list[dict]:
             "verdict": final["verdict"], "color": VERDICT_COLORS[final["verdict"]],
             "at_depth": c["verdict"], "at_depth_color": VERDICT_COLORS[c["verdict"]],
             "rests_on": final["rests_on"], "math": math,
+            "derivation_invalid": bool(final.get("derivation_invalid")),
             "regime": (_tex_or_text(c, "correction") if final["regime"] and
                        final["regime"] == c["correction"] else prose(final["regime"] or "")),
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),

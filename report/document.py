@@ -22,6 +22,7 @@ from report import figures as F
 from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
+from report.claims import verdict_table as _verdict_table
 from report.latex import Tex, escape, parts_tex, prose, render
 from store.atomic_file import write_text
 from theory.verdict import LATEX_COLOURS, Z_AGREE, Z_BUDGET, Z_TENSION
@@ -110,10 +111,7 @@ def exponent_rows(bundle) -> list[dict]:
 
 def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     """The CSV behind every table of the report, under data/."""
-    verdicts = F.write_csv(folder, "verdicts", ["claim", "paper_ref", "verdict", "correction",
-                                                "evidence"],
-                           [[c["id"], c["paper_ref"], c["verdict"], c["correction"] or "",
-                             c["evidence"]] for c in bundle.audit["claims"]])
+    verdicts = F.write_csv(folder, "verdicts", *_verdict_table(bundle.audit["claims"]))
     exponents = F.write_csv(folder, "exponent_table",
                             ["observable", "exponent", "theory_p1.5", "paper_value", "paper_err",
                              "ours", "stat_err", "sys_err", "z", "verdict"],
@@ -126,8 +124,9 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                              [[r["observable"], r["paper_style"], r["stat"],
                                *(r["breakdown"].get(k) for k in parts), r["sys"]]
                               for r in exps])
-    counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims"],
-                         list(bundle.audit["summary"].items()))
+    counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims", "derivation_invalid"],
+                         [[r["verdict"], r["final"], r["derivation_invalid"]]
+                          for r in S.counts(bundle)])
     orders = F.write_csv(folder, "spectrum_orders",
                          ["p", "order_omega", "max_err_omega", "order_shape", "max_err_shape"],
                          [[s["p"], s["omega"]["order"], max(s["omega"]["errors"]),

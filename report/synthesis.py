@@ -60,8 +60,10 @@ def combined_test(rows: list[dict]) -> dict | None:
 
 
 def counts(bundle) -> list[dict]:
-    """Per verdict: the final count and the count at the paper's depth (same when absent)."""
+    """Per verdict: the final count, the count at the paper's depth (same when absent) and how
+    many of the final ones carry the flag that the paper's derivation is invalid."""
     final = bundle.audit["summary"]
     at_depth = bundle.audit.get("summary_at_depth", final)
-    return [{"verdict": v, "final": final.get(v, 0), "at_depth": at_depth.get(v, 0)}
-            for v in VERDICTS]
+    flagged = bundle.audit.get("summary_derivation_invalid", {})
+    return [{"verdict": v, "final": final.get(v, 0), "at_depth": at_depth.get(v, 0),
+             "derivation_invalid": flagged.get(v, 0)} for v in VERDICTS]

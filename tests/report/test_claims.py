@@ -33,3 +33,19 @@ def test_findings_group_their_claims():
     bundle = SimpleNamespace(audit=audit)
     (group,) = finding_groups(bundle, claim_rows(bundle))
     assert [r["id"] for r in group["rows"]] == ["eq2", "eq3"]
+
+
+def test_the_derivation_invalid_flag_reaches_the_claim_row_and_the_csv():
+    from report.claims import verdict_table
+
+    c = claim("eq15", "invalid-derivation") | {"final": {
+        "verdict": "regime-limited", "rests_on": "h to infinity", "regime": "p = 1.5 only",
+        "at_depth": "invalid-derivation", "asymptotic": "regime-limited",
+        "derivation_invalid": True}}
+    (row,) = claim_rows(SimpleNamespace(audit={"claims": [c], "findings": []}))
+    assert row["verdict"] == "regime-limited" and row["derivation_invalid"] is True
+    head, (line,) = verdict_table([c])
+    assert line[head.index("verdict")] == "regime-limited"
+    assert line[head.index("derivation_invalid")] is True
+    plain = claim_rows(SimpleNamespace(audit={"claims": [claim("a", "holds")], "findings": []}))
+    assert plain[0]["derivation_invalid"] is False

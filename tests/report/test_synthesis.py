@@ -25,3 +25,10 @@ def test_counts_read_the_final_summary_beside_the_paper_depth_one():
     rows = {r["verdict"]: r for r in counts(SimpleNamespace(audit=audit))}
     assert (rows["holds"]["final"], rows["holds"]["at_depth"]) == (3, 5)
     assert (rows["fails"]["final"], rows["fails"]["at_depth"]) == (2, 0)
+
+
+def test_counts_carry_the_derivation_invalid_flag_per_final_verdict():
+    audit = {"summary": {"regime-limited": 4}, "summary_derivation_invalid": {"regime-limited": 3}}
+    rows = {r["verdict"]: r for r in counts(SimpleNamespace(audit=audit))}
+    assert rows["regime-limited"]["derivation_invalid"] == 3
+    assert rows["holds"]["derivation_invalid"] == 0

@@ -8,7 +8,9 @@ asymptotic verdict; otherwise the final verdict is the more severe of the two in
 (the paper's laws are statements as h -> infinity, and a defect found at either depth stays a
 defect).  ``rests_on`` says which verdict decided it.  A ``regime-limited`` final verdict always
 names its regime: the p where the paper's law agrees as h -> infinity, or the regime the
-symbolic check states in its correction.
+symbolic check states in its correction.  ``derivation_invalid`` flags a claim whose paper's
+derivation does not give its result (invalid-derivation at either depth) when the more severe
+final verdict does not say so, so that the counts and the claim pages keep it.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ RULE = ("the verdict at the paper's depth where no depth study decides the claim
         "asymptotic verdict where the paper's depth leaves it undecided; else the more severe "
         "of the two, in the order " + ", ".join(SEVERITY))
 AT_DEPTH, ASYMPTOTIC, BOTH = "the paper's depth", "h to infinity", "both depths"
+INVALID = "invalid-derivation"
 
 
 def _agreeing_p(answer: dict) -> list[float]:
@@ -63,8 +66,14 @@ def regime_of(row: dict, verdict: str, rests_on: str) -> str | None:
     return row.get("correction") or row.get("evidence") or None
 
 
+def derivation_invalid(verdict: str, at_depth: str, asym: str | None) -> bool:
+    """The paper's derivation is invalid at some depth and the final verdict hides it."""
+    return verdict != INVALID and INVALID in (at_depth, asym)
+
+
 def final_verdict(row: dict) -> dict:
-    """{verdict, rests_on, regime, at_depth, asymptotic} of one claim row of the audit JSON."""
+    """{verdict, rests_on, regime, at_depth, asymptotic, derivation_invalid} of one claim row
+    of the audit JSON."""
     at_depth = row["verdict"]
     asym = (row.get("asymptotic") or {}).get("verdict")
     if asym is None or asym in UNDECIDED:
@@ -77,14 +86,17 @@ def final_verdict(row: dict) -> dict:
         rests_on = BOTH if at_depth == asym else AT_DEPTH if worse == at_depth else ASYMPTOTIC
     return {"verdict": verdict, "rests_on": rests_on,
             "regime": regime_of(row, verdict, rests_on), "at_depth": at_depth,
-            "asymptotic": asym}
+            "asymptotic": asym, "derivation_invalid": derivation_invalid(verdict, at_depth, asym)}
 
 
 def with_final(audit_doc: dict) -> dict:
     """The audit JSON with each claim's ``final`` verdict, ``summary`` counting the final
-    verdicts, ``summary_at_depth`` the verdicts at the paper's depth, and the rule."""
+    verdicts, ``summary_at_depth`` the verdicts at the paper's depth,
+    ``summary_derivation_invalid`` the flagged claims per final verdict, and the rule."""
     rows = [r | {"final": final_verdict(r)} for r in audit_doc["claims"]]
     at_depth = {v: sum(r["verdict"] == v for r in rows) for v in VERDICTS}
     final = {v: sum(r["final"]["verdict"] == v for r in rows) for v in VERDICTS}
+    flagged = {v: sum(r["final"]["verdict"] == v and r["final"]["derivation_invalid"]
+                      for r in rows) for v in VERDICTS}
     return audit_doc | {"claims": rows, "summary": final, "summary_at_depth": at_depth,
-                        "final_rule": RULE}
+                        "summary_derivation_invalid": flagged, "final_rule": RULE}

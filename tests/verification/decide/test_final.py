@@ -73,3 +73,22 @@ def test_a_deviation_claims_regime_is_where_the_velocity_deviates():
     row = _row("holds", "regime-limited", pts) | {"request": {"kind": "deviation-at-large-p"}}
     assert "deviates" in final_verdict(row)["regime"] and "p = 6 only" in final_verdict(row)[
         "regime"]
+
+
+@pytest.mark.parametrize("at_depth,asym,flag", [
+    ("invalid-derivation", "regime-limited", True), ("regime-limited", "invalid-derivation", True),
+    ("invalid-derivation", "fails", True), ("invalid-derivation", "holds", False),
+    ("invalid-derivation", None, False), ("regime-limited", "holds", False)])
+def test_a_hidden_invalid_derivation_is_flagged_beside_the_final_verdict(at_depth, asym, flag):
+    f = final_verdict(_row(at_depth, asym, [_point(1.5, 0.0)]))
+    assert f["derivation_invalid"] is flag
+    assert (f["verdict"] == "invalid-derivation") is (not flag and "invalid-derivation" in
+                                                      (at_depth, asym))
+
+
+def test_the_flagged_claims_are_counted_per_final_verdict():
+    doc = with_final({"claims": [_row("invalid-derivation", "regime-limited", [_point(2, 9)]),
+                                 _row("regime-limited"), _row("invalid-derivation")]})
+    assert doc["summary"]["regime-limited"] == 2
+    assert doc["summary_derivation_invalid"]["regime-limited"] == 1
+    assert doc["summary_derivation_invalid"]["invalid-derivation"] == 0
