@@ -10,6 +10,7 @@ import re
 
 from report.latex import (
     Tex,
+    escape,
     first_clauses,
     is_math,
     paper_math,
@@ -63,6 +64,11 @@ def _lines(items: list, width: int = LINE_LATEX) -> list[list]:
         line.append((key, tex))
         used += size
     return lines + ([line] if line else [])
+
+
+def _label(a: dict) -> Tex:
+    """A transcription's key as theory/latex.key_label typeset it (math), else in words."""
+    return Tex(a.get("label") or r"\text{" + escape(a["key"].replace("_", " ")) + "}")
 
 
 def _tex_or_text(c: dict, key: str) -> Tex:
@@ -119,8 +125,7 @@ def claim_rows(bundle) -> list[dict]:
             "regime": (_tex_or_text(c, "correction") if final["regime"] and
                        final["regime"] == c["correction"] else prose(final["regime"] or "")),
             "quote": paper_math(c["quote"]) if math else paper_text(c["quote"]),
-            "asserted": _lines([(a["key"].replace("_", " "), Tex(a["latex"]))
-                                for a in c["asserted"]]),
+            "asserted": _lines([(_label(a), Tex(a["latex"])) for a in c["asserted"]]),
             "steps": [dict(s, latex=Tex(s["latex"]), inputs=", ".join(s["inputs"]),
                            note=parts_tex(s["note_parts"]) if s.get("note_parts")
                            else prose(s.get("note") or ""))

@@ -47,9 +47,37 @@ def to_latex(expr) -> str:
     return sp.latex(expr, symbol_names=symbol_names(expr))
 
 
+# transcription keys that are not a symbol's name, as the report labels them (LaTeX)
+KEY_LABELS = {
+    "d2omega_dk2": r"\partial^{2}\omega/\partial k^{2}", "vph_over_sqrt_mu": r"v_{ph}/\sqrt{\mu}",
+    "exponent_xi_gamma": r"\text{exponent }\xi - \gamma/2",
+    "d_exponent_dp": r"d(\text{exponent})/dp", "mu_exponent": r"\text{exponent of }\mu",
+    "pressure_exponent_in_h": r"\text{exponent of the pressure in }h",
+    "group_minus_phase_exponent": r"\text{group minus phase-velocity exponent}",
+    "horizontal_g": r"g\ \text{(horizontal chain)}", "length_m": r"\text{length (m)}",
+    "mass_kg": r"\text{mass (kg)}", "time_s": r"\text{time (s)}", "err": r"\text{error}",
+    "lhs": r"\text{left side}", "rhs": r"\text{right side}",
+}
+SYMBOL_SUB = 3  # longest subscript a key may have to be typeset as a symbol (v_max, v_ph)
+
+
+def key_label(key: str) -> str:
+    """A transcription key as a LaTeX label: a symbol's name (``c_1``, ``psi_n``, ``v_max``)
+    typeset by sympy, any other key in words (``KEY_LABELS``, else its underscores as spaces)."""
+    if key in KEY_LABELS:
+        return KEY_LABELS[key]
+    from sympy.printing.latex import greek_letters_set
+
+    base, _, sub = key.partition("_")
+    short = len(base) <= 2 or base in greek_letters_set
+    if key.isidentifier() and short and len(sub) <= SYMBOL_SUB and "_" not in sub:
+        return sp.latex(sp.Symbol(key))
+    return r"\text{" + key.replace("_", " ") + "}"
+
+
 def transcription(asserted: dict) -> list[dict]:
-    """A claim's ``asserted`` as [{"key", "latex"}], its words and flags left out."""
-    return [{"key": k, "latex": to_latex(v)} for k, v in asserted.items()
+    """A claim's ``asserted`` as [{"key", "label", "latex"}], its words and flags left out."""
+    return [{"key": k, "label": key_label(k), "latex": to_latex(v)} for k, v in asserted.items()
             if not isinstance(v, (str, bool, tuple))]
 
 

@@ -49,3 +49,12 @@ def test_the_derivation_invalid_flag_reaches_the_claim_row_and_the_csv():
     assert line[head.index("derivation_invalid")] is True
     plain = claim_rows(SimpleNamespace(audit={"claims": [claim("a", "holds")], "findings": []}))
     assert plain[0]["derivation_invalid"] is False
+
+
+def test_transcription_keys_reach_the_page_typeset_never_as_identifiers():
+    c = claim("text:group-velocity", "holds") | {"asserted": [
+        {"key": "d2omega_dk2", "label": r"\partial^{2}\omega/\partial k^{2}", "latex": "0"},
+        {"key": "old_key", "latex": "1"}]}  # a bundle from before the labels: words, escaped
+    (row,) = claim_rows(SimpleNamespace(audit={"claims": [c], "findings": []}))
+    labels = [key for line in row["asserted"] for key, _ in line]
+    assert labels == [r"\partial^{2}\omega/\partial k^{2}", r"\text{old key}"]

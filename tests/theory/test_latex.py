@@ -44,3 +44,15 @@ def test_markup_typesets_registered_formulas_only():
     assert parts == [["text", "exponent "], ["math", r"\frac{p - 7}{9 p}"],
                      ["text", " at 12 grains"]]
     assert markup(None) == []
+
+
+def test_transcription_keys_are_labelled_as_symbols_or_words():
+    from theory.latex import key_label
+
+    assert key_label("c_1") == "c_{1}" and key_label("psi_n") == r"\psi_{n}"
+    assert key_label("v_max") == "v_{max}"
+    assert key_label("d2omega_dk2") == r"\partial^{2}\omega/\partial k^{2}"
+    assert key_label("mu_exponent") == r"\text{exponent of }\mu"  # not the symbol mu_exponent
+    assert key_label("contact_above_grain") == r"\text{contact above grain}"
+    rows = transcription({"d2omega_dk2": 0})
+    assert "_" not in rows[0]["label"] and "d2omega" not in rows[0]["label"]
