@@ -35,6 +35,10 @@ ASCII_SIGNS = ((" -> oo", " → ∞"), (" -> infinity", " → ∞"), ("->oo", "�
                (" -> ", " → "),
                ("+-", "±"),
                ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
+# a hyphen-minus as a number's sign, escaped ("-{}0.07", "(-{}3", "= -{}1"; in a long word with
+# its break point): not inside a word or number ("p-{}1", "1e-{}4", "0.5-{}1"); typeset as a minus
+MINUS = re.compile(r"(?<![\w.])(?<!-\{\})-\{\}(?:\\allowbreak\{\})?(?=\.?\d)")
+TEX_MINUS = r"\ensuremath{-}"
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
 E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
@@ -73,8 +77,9 @@ def _breakable(word: str) -> str:
     return "".join(_char(c) + (r"\allowbreak{}" if c in ",;/*=+-)]" else "") for c in word)
 
 
-def escape(value) -> Tex:
-    """Any value as LaTeX text: specials, control and non-ASCII characters made literal.
+def escape(value, minus: bool = True) -> Tex:
+    """Any value as LaTeX text: specials, control and non-ASCII characters made literal, a
+    number's sign a minus (``minus=False``: every hyphen kept, for commands and file names).
 
     A ``Tex`` passes unchanged (so escaping is never applied twice); None is empty.
     """
@@ -84,6 +89,7 @@ def escape(value) -> Tex:
         return Tex("")
     text = number(value) if isinstance(value, float) else str(value)
     out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
+    out = MINUS.sub(lambda m: TEX_MINUS, out) if minus else out
     return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
 
 
@@ -122,7 +128,7 @@ def fixed(x, decimals: int = 4) -> str:
 
 
 def texttt(value) -> Tex:
-    return Tex(r"\texttt{" + escape(value) + "}")
+    return Tex(r"\texttt{" + escape(value, minus=False) + "}")
 
 
 def _finalize(value):

@@ -119,6 +119,33 @@ def test_hostile_title_is_literal_and_reads_no_stray_file(tmp_path, cache, quick
     assert "injected.tex" not in (tmp_path / "audit.log").read_text()
 
 
+# a hyphen-minus as a number's sign in running text or a table: not in a word, a number, a
+# dash (--), a power's braces or a command's name
+HYPHEN_NUMBER = re.compile(r"(?<![\w.{^_\\-])-(\{\})?(\\allowbreak\{\})?(?!-)\.?\d")
+MATH = re.compile(r"(?<!\\)\$.*?(?<!\\)\$|\\\[.*?\\\]|\\eqbox\{.*|\\texttt\{[^}]*\}", re.S)
+
+
+def hyphens_before_numbers(tex: str) -> list[str]:
+    """The places in ``tex`` outside math and commands where a number's sign is a hyphen."""
+    body = tex.split(r"\begin{document}", 1)[-1]
+    text = "\n".join(MATH.sub(" ", line) for line in body.splitlines())
+    return [text[max(0, m.start() - 30): m.end() + 10] for m in HYPHEN_NUMBER.finditer(text)]
+
+
+def test_the_minus_scan_finds_a_hyphen_sign_and_passes_math_words_and_dashes():
+    assert hyphens_before_numbers(r"\begin{document} z = -{}0.8 and (-3)") != []
+    assert len(hyphens_before_numbers(r"\begin{document} z = -{}0.8 and (-3)")) == 2
+    clean = (r"\begin{document} z = \ensuremath{-}0.8, $x = -1$, p-{}1, 1e-4, Figs.~1--2,"
+             "\n" r"\eqbox{h^{-1/3} = -2} \texttt{--h-max -1}")
+    assert hyphens_before_numbers(clean) == []
+
+
+@pytest.mark.slow
+def test_quick_report_typesets_every_numbers_sign_as_a_minus(quick):
+    out, _ = quick
+    assert hyphens_before_numbers((out / "audit.tex").read_text()) == []
+
+
 def written_report(folder, build=True):
     """A Report as write_report returns it, without writing one."""
     from report.build import BuildResult

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from report.latex import (
     LATIN,
     SPECIALS,
+    TEX_MINUS,
     UNICODE,
     Tex,
     environment,
@@ -32,7 +33,7 @@ LETTERS = sorted(c for c in LATIN if ord(c) <= 0xFF and unicodedata.category(c).
 TEXT = st.text(alphabet=st.one_of(st.characters(min_codepoint=32, max_codepoint=126),
                                   st.sampled_from(LETTERS)), max_size=60)
 ANY = st.text(max_size=60)
-SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}"},
+SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}", TEX_MINUS},
                    key=len, reverse=True)
 
 
@@ -109,8 +110,8 @@ def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     assert run.returncode == 0, run.stdout[-2000:]
     text = subprocess.run(["pdftotext", "t.pdf", "-"], cwd=folder, capture_output=True,
                           text=True, timeout=60).stdout
-    def flat(x: str) -> str:
-        return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x))
+    def flat(x: str) -> str:  # a number's sign is typeset as a minus, which extracts as U+2212
+        return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x)).replace("\u2212", "-")
 
     for i, s in enumerate(strings):
         assert flat(f"Q{i}:{s}") in flat(text), (s, text)
@@ -139,3 +140,22 @@ def test_fixed_never_prints_a_negative_zero():
     from report.latex import fixed
 
     assert fixed(-0.00001) == "0.0000" and fixed(-0.5, 1) == "-0.5"
+
+
+@pytest.mark.parametrize("text,minus", [
+    ("z = -0.8", 1), ("(-0.0740, -0.0835)", 2), ("[-1, 3)", 1), ("x=-.5", 1), (-0.074, 1),
+    ("p-1", 0), ("(p-1)(p-3)", 0), ("0.5-1", 0), ("1.2E-3", 0), ("--N 5", 0),
+    ("a_very_long_word_with_no_space(-0.5,-0.3)", 2)])
+def test_a_numbers_sign_is_a_minus_and_a_hyphen_stays_one(text, minus):
+    from report.latex import prose
+
+    out = prose(text)
+    assert out.count(TEX_MINUS) == minus, out
+    # a hyphen before a digit outside a word, a number or a power of ten's braces
+    assert re.search(r"(?<![\w.{])-(\{\})?(\\allowbreak\{\})?\.?\d", out) is None, out
+
+
+def test_commands_keep_their_hyphens():
+    from report.latex import texttt
+
+    assert TEX_MINUS not in texttt("granaudit depth --h-max -1")
