@@ -75,6 +75,33 @@ def figure12_job(p: float, v_i: float, N: int) -> dict:
             "energy_drift_rel": traj.energy_drift_rel}
 
 
+def front_job(ps, v_i: float, N: int) -> dict:
+    """The phase-velocity law [HJK eq. 11] from the front's speed at each p of ``ps`` (one run
+    of the paper's chain each, snapshots of the whole chain; verification/measure/front.py)."""
+    from numerics.planner import make_plan
+    from numerics.purpose import DEPTH_FIT
+    from numerics.trajectory import simulate
+    from theory.exponents import numeric
+    from verification.measure.exponents import depth_scene
+    from verification.measure.front import across_p, phase_velocity_from_front
+
+    rows = []
+    for p in ps:
+        traj = simulate(make_plan(depth_scene(p, v_i, N), DEPTH_FIT))
+        law = float(numeric("phase_velocity")(p))
+        rows.append({"p": p, **phase_velocity_from_front(traj.snapshot_t, traj.snapshot_v,
+                                                         law, N)} | {"theory": law})
+    return {"v_i": v_i, "N": N, "rows": rows, "combined": across_p(rows)}
+
+
+def window_job(N: int) -> dict:
+    """The depth study's moving window against the full chain at N
+    (verification/measure/window_check.py)."""
+    from verification.measure.window_check import window_against_full
+
+    return window_against_full(N)
+
+
 def spectrum_job(ps, ladder) -> dict:
     """Continuum-limit error of the lowest mode against N (frequency and shape)."""
     from numerics.scene import Scene

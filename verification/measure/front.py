@@ -7,7 +7,8 @@ consecutive snapshots the front moves at c = dh/dt, taken at the geometric mean 
 exponent e of c ~ h^e is a power-law fit over h >= H_MIN_FRACTION N, below the strongly
 nonlinear top.  (Fitting h(t) ~ t^(1/(1-e)) instead is biased by the time the pulse spends in
 the nonlinear top.)  The systematic error adds in quadrature the shifts of e under a ten times
-larger fraction and under half and twice the lower end of the fit.
+larger fraction and under half and twice the lower end of the fit.  ``across_p`` joins the
+fits at several p (one run each) into one chi^2 against the law.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.stats import chi2 as chi2_dist
 
+from theory.verdict import Z_AGREE, Z_TENSION
 from verification.measure.fits import FitError, fit_power_law
 from verification.measure.observables import ARRIVAL_FRACTION
 
@@ -64,3 +67,16 @@ def phase_velocity_from_front(snapshot_t, snapshot_v, theory: float, N: int) -> 
     return {"exponent": base.exponent, "stat_err": base.stat_err, "sys_err": sys, "err": err,
             "theory": theory, "z": (base.exponent - theory) / err if err > 0 else math.nan,
             "points": base.points, "h_min": h_min}
+
+
+def across_p(rows: list[dict]) -> dict:
+    """{chi2, points, upper, agree, tension, disagree} of the front-speed fits at several p
+    against [HJK eq. 11]: each p a separate run, so the z are independent; the p split by one
+    point's thresholds; failed fits are left out (and counted)."""
+    fits = [r for r in rows if "failed" not in r and math.isfinite(r["z"])]
+    chi2 = float(sum(r["z"] ** 2 for r in fits))
+    return {"chi2": chi2, "points": len(fits), "failed": len(rows) - len(fits),
+            "upper": float(chi2_dist.sf(chi2, len(fits))) if fits else math.nan,
+            "agree": [r["p"] for r in fits if abs(r["z"]) < Z_AGREE],
+            "tension": [r["p"] for r in fits if Z_AGREE <= abs(r["z"]) < Z_TENSION],
+            "disagree": [r["p"] for r in fits if abs(r["z"]) >= Z_TENSION]}

@@ -35,3 +35,18 @@ def test_the_speed_law_is_recovered_and_a_wrong_law_is_rejected():
 def test_too_few_snapshots_fail_in_words():
     t, v, _ = _snapshots(1 / 6)
     assert "failed" in phase_velocity_from_front(t[:3], v[:3], 1 / 6, N)
+
+
+def test_the_fits_across_p_join_into_one_chi2_and_a_wrong_law_is_seen():
+    from verification.measure.front import across_p
+
+    rows = []
+    for e in (0.1, 1 / 6, 0.25, 1 / 3):
+        t, v, _ = _snapshots(e)
+        rows.append({"p": 1 / (1 - 2 * e)} | phase_velocity_from_front(t, v, e, N))
+    right = across_p(rows + [{"failed": "too few"}])
+    assert right["points"] == 4 and right["failed"] == 1 and right["upper"] > 0.05
+    assert len(right["agree"]) == 4 and right["disagree"] == []
+    wrong = across_p([{"p": 1 / (1 - 2 * e)} | phase_velocity_from_front(
+        *_snapshots(e)[:2], e + 0.05, N) for e in (0.1, 1 / 6, 0.25, 1 / 3)])
+    assert wrong["upper"] < 1e-3 and len(wrong["disagree"]) == 4
