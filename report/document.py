@@ -127,6 +127,11 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims", "derivation_invalid"],
                          [[r["verdict"], r["final"], r["derivation_invalid"]]
                           for r in S.counts(bundle)])
+    front = F.write_csv(folder, "front_speed", ["p", *FRONT_FIELDS],
+                        [[r["p"], *(r.get(k) for k in FRONT_FIELDS)]
+                         for r in (getattr(bundle, "front", None) or {}).get("rows", [])])
+    window = F.write_csv(folder, "window_check", ["observable_reading", "largest_rel_diff"],
+                         list(((getattr(bundle, "window", None) or {}).get("rel") or {}).items()))
     orders = F.write_csv(folder, "spectrum_orders",
                          ["p", "order_omega", "max_err_omega", "order_shape", "max_err_shape"],
                          [[s["p"], s["omega"]["order"], max(s["omega"]["errors"]),
@@ -137,7 +142,8 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
     depth = D.write_tables(bundle, folder) if getattr(bundle, "depth", None) else []
-    return [verdicts, exponents, systematic, counts, orders, digits, times, *depth]
+    return [verdicts, exponents, systematic, counts, front, window, orders, digits, times,
+            *depth]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -196,6 +202,7 @@ def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
     return out
 
 
+FRONT_FIELDS = ("exponent", "stat_err", "sys_err", "err", "theory", "z", "points", "h_min")
 POINT_FIELDS = ("knob", "dt", "dt_omega", "rtol", "wall_s", "force_evals", "err_traj",
                 "err_obs", "err_exp", "err_exp_n_lead", "failed")
 

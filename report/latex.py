@@ -87,7 +87,9 @@ def escape(value, minus: bool = True) -> Tex:
         return value
     if value is None:
         return Tex("")
-    text = number(value) if isinstance(value, float) else str(value)
+    if isinstance(value, float):
+        return prose(value)  # a number: E notation typeset too
+    text = str(value)
     out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
     out = MINUS.sub(lambda m: TEX_MINUS, out) if minus else out
     return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
@@ -127,6 +129,22 @@ def fixed(x, decimals: int = 4) -> str:
     return out.lstrip("-") if float(out) == 0 else out  # no "-0.0000"
 
 
+LARGE = 1e4  # a fixed-decimal number this large prints three significant digits (z = -7.96e4)
+
+
+def tex_number(x, digits: int = 4) -> Tex:
+    """``number`` typeset: E notation as a power of ten, the sign a minus (the template's
+    ``number`` filter)."""
+    return prose(number(x, digits))
+
+
+def tex_fixed(x, decimals: int = 4) -> Tex:
+    """``fixed`` typeset; beyond LARGE in size, three significant digits as a power of ten
+    (the template's ``fixed`` filter)."""
+    big = isinstance(x, (int, float)) and math.isfinite(x) and abs(x) >= LARGE
+    return tex_number(x, 3) if big else escape(fixed(x, decimals))
+
+
 def texttt(value) -> Tex:
     return Tex(r"\texttt{" + escape(value, minus=False) + "}")
 
@@ -146,7 +164,8 @@ def environment() -> jinja2.Environment:
         trim_blocks=True, lstrip_blocks=True, autoescape=False,
         finalize=_finalize, undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
     )
-    env.filters.update(e=escape, tex=Tex, number=number, fixed=fixed, tt=texttt, prose=prose)
+    env.filters.update(e=escape, tex=Tex, number=tex_number, fixed=tex_fixed, tt=texttt,
+                       prose=prose)
     return env
 
 

@@ -159,3 +159,11 @@ def test_commands_keep_their_hyphens():
     from report.latex import texttt
 
     assert TEX_MINUS not in texttt("granaudit depth --h-max -1")
+
+
+def test_the_templates_numbers_are_typeset_with_sensible_digits():
+    env = environment()
+    out = env.from_string(r"\VAR{h|number} \VAR{e|number(1)} \VAR{z|fixed(1)} \VAR{s|fixed(1)}"
+                          ).render(h=1e12, e=3e-6, z=-79628.4, s=-1.53)
+    assert out == (r"1\ensuremath{\times 10^{12}} 3\ensuremath{\times 10^{-6}} "
+                   r"\ensuremath{-}7.96\ensuremath{\times 10^{4}} \ensuremath{-}1.5")

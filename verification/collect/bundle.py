@@ -29,10 +29,12 @@ from verification.collect.report_jobs import (
     definitions,
     exponent_formulas,
     figure12_job,
+    front_job,
     hankel_job,
     lammps_job,
     precision_studies,
     spectrum_job,
+    window_job,
 )
 from verification.collect.stages import Progress, Stages, background
 from verification.decide.final import with_final
@@ -53,6 +55,9 @@ FULL = dict(grid=_SCAN | {v: DEFAULT_P[::2] for v in DEFAULT_VI} | {0.1: DEFAULT
             | {1e-3: tuple(sorted(set(DEFAULT_P[::2]) | {1.25, 1.75}))}, N=2000)
 QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500)  # seconds
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
+FRONT_P = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)  # the front-speed test: a run each, < 1 s
+QUICK_FRONT_P = (1.5, 3.0)
+WINDOW_N, QUICK_WINDOW_N = 100_000, 6000  # the window against the full chain: ~100 s, ~1 s
 # the depth studies: the deep propagator to h = 1e12 in the full report (verification/measure/
 # deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about 1 s a p)
 QUICK_H_MAX = 1e5
@@ -86,6 +91,8 @@ class Bundle:
     regime_beyond: dict = field(default_factory=dict)
     definitions: dict = field(default_factory=dict)  # the observables' and errors' numbers
     depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
+    front: dict = field(default_factory=dict)  # the phase-velocity law from the front's speed
+    window: dict = field(default_factory=dict)  # the moving window against the full chain
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -195,10 +202,13 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         ladder = (50, 100, 200, 400) if quick else (50, 100, 200, 400, 800, 1600, 3200)
         hp = HANKEL_P[::2] if quick else HANKEL_P
         hx = HANKEL_X[::3] if quick else HANKEL_X
+        fp = QUICK_FRONT_P if quick else FRONT_P
+        wn = QUICK_WINDOW_N if quick else WINDOW_N
         jobs = {
             "figure12": (figure12_job, (FIG_P, FIG_VI, grid["N"]),
                          dict(p=FIG_P, v_i=FIG_VI, N=grid["N"])),
             "spectrum": (spectrum_job, (SPECTRUM_P, ladder), dict(p=SPECTRUM_P, ladder=ladder)),
+            "front": (front_job, (fp, FIG_VI, grid["N"]), dict(p=fp, v_i=FIG_VI, N=grid["N"])),
             "hankel": (hankel_job, (hp, hx), dict(p=hp, x=hx)),
             # keyed by the LAMMPS found: installing LAMMPS later is not hidden by the cache
             "lammps": (lammps_job, (), dict(lmp=engine_key())),
@@ -224,10 +234,14 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         results = swept()
         done = {name: join() for name, join in later.items()}
         precision = precision()
-        # after the precision study (its wall times need a quiet machine): the depth study
+        # after the precision study (its wall times need a quiet machine): the depth study,
+        # and beside it the window against the full chain (~100 s at N = 1e5)
+        window = background(lambda: stages.run(
+            "window", lambda: pool.submit(window_job, wn).result(), N=wn))
         tick = lambda d, t: stages.tick("depth", d, t)  # noqa: E731
         depth = depth_document(doc["audit"], quick, pool, point_cache, tick)
         stages.timings["depth"] = [depth["wall_s"], depth["reused"] == depth["total"]]
+        window = window()
         # one verdict per claim, after every study (verification/decide/final.py)
         doc = doc | {"audit": with_final(with_asymptotic(doc["audit"], depth["claims"]))}
     finally:
@@ -241,4 +255,5 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                   definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings) | {"lammps": done["lammps"]},
-                  timings=stages.timings, depth=depth)
+                  timings=stages.timings, depth=depth, front=done["front"],
+                  window=window)
