@@ -38,10 +38,12 @@ def one_per_p(points: list[dict], a: str, b: str) -> list[dict]:
 
 
 def chi_square(points: list[dict], law: str) -> dict:
-    """sum z^2 against ``law`` over ``points``: dof, chi^2, its upper and lower tails."""
+    """sum z^2 against ``law`` over ``points``: dof, chi^2, its spread sqrt(2 dof) under the
+    law, its upper and lower tails."""
     n = len(points)
     x = sum(r["z"][law] ** 2 for r in points)
-    return {"points": n, "chi2": x, "upper": float(chi2.sf(x, n)) if n else math.nan,
+    return {"points": n, "chi2": x, "spread": math.sqrt(2 * n),
+            "upper": float(chi2.sf(x, n)) if n else math.nan,
             "lower": float(chi2.cdf(x, n)) if n else math.nan}
 
 

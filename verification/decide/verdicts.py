@@ -325,9 +325,9 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
     verdict = ("holds" if len(agree) == len(points) else "regime-limited" if agree
                else "fails")
 
-    where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: {pt['exponent']:+.4f} +- "
-                      f"{pt['err']:.4f} (" + ", ".join(f"{BY_FIELD[w].key} z = {z:+.1f}"
-                                                       for w, z in pt["z"].items())
+    where = ", ".join(f"{pt['observable']} p = {pt['p']:g}: "
+                      f"{plus_minus(pt['exponent'], pt['err'])} ("
+                      + ", ".join(f"{BY_FIELD[w].key} z = {z:+.1f}" for w, z in pt["z"].items())
                       + f"; nearest {' = '.join(nearest_laws(pt)) or 'none'})"
                       for pt in points)
     ev = (f"as h -> oo ({depth_words(studies, req.scenes.v_i)}): the paper's law "
@@ -335,10 +335,20 @@ def asymptotic_answer(req: NumericRequest, studies: dict) -> dict:
           f"X_inf +- err: {where}{lost}")
     far = max(finite, key=lambda pt: abs(pt["z"]["paper"]))
     summary = (f"as h -> oo the paper's law agrees at {len(agree)}/{total} points; farthest "
-               f"{far['observable']} at p = {far['p']:g}: X_inf = {far['exponent']:+.4f} +- "
-               f"{far['err']:.4f} against {far['theory']['paper']:+.4f} (z = "
+               f"{far['observable']} at p = {far['p']:g}: X_inf = "
+               f"{plus_minus(far['exponent'], far['err'])} against "
+               f"{far['theory']['paper']:+.4f} (z = "
                f"{far['z']['paper']:+.1f}), nearest {' = '.join(nearest_laws(far))}")
     return {"verdict": verdict, "evidence": ev, "points": points, "summary": summary}
+
+
+def plus_minus(x: float, err: float) -> str:
+    """x +- err with the error to two significant digits and x to the error's last digit
+    (at least four decimals): -0.099999 +- 3e-06, not -0.1000 +- 0.0000."""
+    if not (math.isfinite(err) and err > 0):
+        return f"{x:+.4f} +- {err:.4f}"
+    decimals = max(4, 1 - math.floor(math.log10(err)))
+    return f"{x:+.{decimals}f} +- {err:.2g}"
 
 
 def depth_grid(requests: dict[str, NumericRequest]) -> list[float]:

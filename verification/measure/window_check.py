@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from fractions import Fraction
 
 import numpy as np
 
@@ -22,6 +23,7 @@ from numerics.scene import Scene
 from numerics.trajectory import NumericalFailure, simulate
 from verification.measure.observables import READINGS, measure
 
+EXP_DENOMINATOR = 12  # the trailing width's exponent as a fraction for the report (1/3)
 CHECK_SCENE = Scene(p=1.5, v_i=1e-3, N=100_000, integrator="pefrl")  # the depth study's scene
 
 
@@ -65,7 +67,8 @@ def window_against_full(N: int, scene: Scene = CHECK_SCENE) -> dict:
                      for name, readings in READINGS.items()}
     f = plan.front
     return {"N": N, "p": scene.p, "v_i": scene.v_i, "steps": plan.steps,
-            "window": {"w0": f.w0, "w_exp": f.w_exp, "w_min": f.w_min, "ahead": AHEAD_TOL},
+            "window": {"w0": f.w0, "w_exp": f.w_exp, "w_min": f.w_min, "ahead": AHEAD_TOL,
+                       "w_exp_text": str(Fraction(f.w_exp).limit_denominator(EXP_DENOMINATOR))},
             "width_at_N": f.width(N), "grains": len(plan.record), "rel": rel,
             "by_observable": by_observable, "worst": max(rel.values()),
             "updates": {"window": tw.grain_updates, "full": tf.grain_updates},

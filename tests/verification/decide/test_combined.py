@@ -34,3 +34,4 @@ def test_chi_square_rejects_the_wrong_law_and_keeps_the_right_one():
     assert out["independent"]["paper"]["points"] == 2
     tails = out["all"]["leading_pulse"]
     assert math.isclose(tails["upper"] + tails["lower"], 1.0)
+    assert math.isclose(tails["spread"], math.sqrt(2 * tails["points"]))  # chi^2's sd, dof n

@@ -156,3 +156,10 @@ def test_a_request_without_an_answer_is_refused():
     over = request("exponent-over-p", [1.5], ["v_max"])
     with pytest.raises(ValueError, match="exponent-over-p"):
         verdicts.numeric_results({"eq15": over})
+
+
+def test_an_error_is_printed_to_its_own_digits():
+    from verification.decide.verdicts import plus_minus
+
+    assert plus_minus(-0.099999, 3e-6) == "-0.0999990 +- 3e-06"  # not -0.1000 +- 0.0000
+    assert plus_minus(-0.0740, 0.0062) == "-0.0740 +- 0.0062"
