@@ -39,6 +39,12 @@ ASCII_SIGNS = ((" -> oo", " → ∞"), (" -> infinity", " → ∞"), ("->oo", "�
 # its break point): not inside a word or number ("p-{}1", "1e-{}4", "0.5-{}1"); typeset as a minus
 MINUS = re.compile(r"(?<![\w.])(?<!-\{\})-\{\}(?:\\allowbreak\{\})?(?=\.?\d)")
 TEX_MINUS = r"\ensuremath{-}"
+# the checks' symbol names in prose, escaped ("A\_max", "v\_i", "omega", "mu\_1", "chi^2"), as
+# math: a Greek letter's name or one letter, a short subscript (inf: infinity), a square
+GREEK = ("alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nu|xi|rho|tau|phi|chi|"
+         "psi|omega|Omega")
+SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?"
+                    r"(\\textasciicircum\{\}2)?(?![\w\\])")
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
 E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
@@ -98,14 +104,27 @@ def escape(value, minus: bool = True) -> Tex:
 def prose(value) -> Tex:
     """Evidence or other prose from data as LaTeX: ``escape`` (which keeps every character),
     after the ASCII notation of the checks ("h -> oo", "+-", "<=") is turned into the signs
-    it stands for, and with numbers in E notation typeset as powers of ten."""
+    it stands for, with numbers in E notation typeset as powers of ten and the checks' symbol
+    names ("A_max", "v_i", "omega", "mu_1", "chi^2") as symbols."""
     if isinstance(value, Tex) or value is None:
         return escape(value)
     text = number(value) if isinstance(value, float) else str(value)
     for ascii_sign, sign in ASCII_SIGNS:
         text = text.replace(ascii_sign, sign)
-    return Tex(E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
-                            escape(text)))
+    out = E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
+                       escape(text))
+    return Tex(SYMBOL.sub(_symbol, out))
+
+
+def _symbol(m: re.Match) -> str:
+    """One matched symbol name as inline math (a lone Latin letter without a subscript or a
+    square stays text: it is a word, "a", or a variable already plain)."""
+    base, sub, square = m[1], m[2], m[3]
+    if len(base) == 1 and not (sub or square):
+        return m[0]
+    tex = "\\" + base if len(base) > 1 else base
+    tex += "_{" + (r"\infty" if sub == "inf" else sub) + "}" if sub else ""
+    return r"\ensuremath{" + tex + ("^{2}" if square else "") + "}"
 
 
 def _spaces(run: str) -> str:

@@ -167,3 +167,15 @@ def test_the_templates_numbers_are_typeset_with_sensible_digits():
                           ).render(h=1e12, e=3e-6, z=-79628.4, s=-1.53)
     assert out == (r"1\ensuremath{\times 10^{12}} 3\ensuremath{\times 10^{-6}} "
                    r"\ensuremath{-}7.96\ensuremath{\times 10^{4}} \ensuremath{-}1.5")
+
+
+def test_prose_typesets_the_checks_symbol_names():
+    from report.latex import prose
+
+    out = prose("A_max at v_i = 0.1; omega = v/A; chi^2 = 4.45; mu_1; X_inf; theta and a word")
+    for sym in (r"\ensuremath{A_{max}}", r"\ensuremath{v_{i}}", r"\ensuremath{\omega}",
+                r"\ensuremath{\chi^{2}}", r"\ensuremath{\mu_{1}}", r"\ensuremath{X_{\infty}}",
+                r"\ensuremath{\theta}"):
+        assert sym in out, (sym, out)
+    assert r"\_" not in out and "textasciicircum" not in out
+    assert prose("metadata and a theorem") == "metadata and a theorem"  # words stay words
