@@ -162,7 +162,8 @@ def _agreement(c, claims):
         zs[a["observable"]] = z_score(a["observable"], a["value"], a["err"], c.asserted["p"])[1]
     worst = max(abs(z) for z in zs.values())
     chi2 = sum(z**2 for z in zs.values())
-    return verdict(c, decide(worst <= Z_AGREE), "z = (fit - theory)/err: " + ", ".join(
+    return verdict(c, decide(worst <= Z_AGREE), "the paper's own fits at its chain length, "
+        "z = (fit - formula)/(paper's error): " + ", ".join(
         f"{k} {sp.N(z, 3)}" for k, z in zs.items()) + f"; chi^2 = {sp.N(chi2, 3)} for 4; "
         f"|z| <= {Z_AGREE}", rules=("statistics",))
 
