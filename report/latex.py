@@ -44,7 +44,7 @@ TEX_MINUS = r"\ensuremath{-}"
 GREEK = ("alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nu|xi|rho|tau|phi|chi|"
          "psi|omega|Omega")
 SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?"
-                    r"(\\textasciicircum\{\}2)?(?![\w\\])")
+                    r"(\\textasciicircum\{\}2)?(?!\w|\\_|\\textasciicircum)")
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
 E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and

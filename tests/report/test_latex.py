@@ -99,7 +99,9 @@ def _tex_or_fail():
 def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     _tex_or_fail()
     folder = tmp_path_factory.mktemp("roundtrip")
-    body = "\n".join(rf"\par Q{i}: {escape(s)}" for i, s in enumerate(strings))
+    # each line ends in a bar: pdftotext joins a line that ends in a hyphen to the next (its
+    # dehyphenation), which would lose a string's trailing "-" (found: strings = [..., "-", "0"])
+    body = "\n".join(rf"\par Q{i}: {escape(s)}\textbar{{}}" for i, s in enumerate(strings))
     (folder / "t.tex").write_text(
         "\\documentclass{article}\\usepackage[T1]{fontenc}\\usepackage{textcomp}"
         "\\usepackage{mathptmx}\\begin{document}\\raggedright\\hyphenpenalty=10000"
@@ -114,7 +116,7 @@ def test_round_trip_through_pdflatex(tmp_path_factory, strings):
         return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x)).replace("\u2212", "-")
 
     for i, s in enumerate(strings):
-        assert flat(f"Q{i}:{s}") in flat(text), (s, text)
+        assert flat(f"Q{i}:{s}|") in flat(text), (s, text)
 
 
 def test_evidence_parts_escape_text_and_keep_math():
