@@ -234,8 +234,8 @@ def parts_tex(parts: list) -> Tex:
 
 def first_clauses(parts: list, width: int) -> Tex:
     """The first clauses ("; "-separated) of split evidence, at most ``width`` characters of
-    text and formulas (the first clause always), as LaTeX."""
-    out, used = [], 0
+    text and formulas (the first clause always; never cut inside parentheses), as LaTeX."""
+    out, used, depth = [], 0, 0  # depth: parentheses open in the text so far (never cut there)
     for kind, chunk in parts:
         if kind == "math":
             out.append([kind, chunk])
@@ -243,8 +243,9 @@ def first_clauses(parts: list, width: int) -> Tex:
             continue
         pieces = chunk.split("; ")
         for i, piece in enumerate(pieces):
-            if i and (used + len(piece) > width):
+            if i and depth == 0 and (used + len(piece) > width):
                 return parts_tex(out)
             out.append(["text", ("; " if i else "") + piece])
             used += len(piece)
+            depth += piece.count("(") - piece.count(")")
     return parts_tex(out)

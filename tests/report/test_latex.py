@@ -181,3 +181,12 @@ def test_prose_typesets_the_checks_symbol_names():
         assert sym in out, (sym, out)
     assert r"\_" not in out and "textasciicircum" not in out
     assert prose("metadata and a theorem") == "metadata and a theorem"  # words stay words
+
+
+def test_first_clauses_never_cut_inside_parentheses():
+    from report.latex import first_clauses
+
+    parts = [["text", "a parameter; 9.8E+9 Pa for d = 1 mm (6.9E+9 Pa if R = 1 mm; Johnson eq. "
+                      "4.22); steel 2.2E+11 Pa, a long tail that is cut off here; and more"]]
+    out = first_clauses(parts, 60)  # the old cut fell after "R = 1 mm"
+    assert out.count("(") == out.count(")") and "Johnson" in out and "more" not in out

@@ -47,7 +47,7 @@ def _chain_length(c, claims):
     strain = sp.N(d_N / grain["diameter"], 3)
     return verdict(c, "not-checkable", f"a parameter: {N} grains of {size_mm} mm "
                    f"= {sp.N(N * dens['diameter_m'], 3)} m; bottom overlap (p=3/2) {d_N} program "
-                   f"units = {d_um} um, strain {strain}; sound speed there {speed} m/s",
+                   f"units = {d_um} µm, strain {strain}; sound speed there {speed} m/s",
                    rules=("unit conversion",))
 
 
@@ -97,7 +97,7 @@ def _elastic(c, claims):
                           c.asserted["eta"])
     ok = same(c.asserted["eta"].subs(p, M.HERTZ_P), sp.Rational(5, 2) * c.asserted["b"])
     return verdict(c, "not-checkable" if ok else "fails", f"a parameter; at p=3/2 eta = "
-                   f"{mod['eta_SI']} N/m^1.5, i.e. E/(1-nu^2) = {mod['E_plane_if_diameter']} Pa "
+                   f"{mod['eta_SI']} N m^(-3/2), i.e. E/(1-nu^2) = {mod['E_plane_if_diameter']} Pa "
                    f"for d = 1 mm ({mod['E_plane_if_radius']} Pa if R = 1 mm; Johnson eq. "
                    f"4.22); steel {mod['typical']['steel']}, glass {mod['typical']['glass']} Pa: "
                    "a soft material", rules=("unit conversion",))

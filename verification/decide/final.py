@@ -28,13 +28,23 @@ AT_DEPTH, ASYMPTOTIC, BOTH = "the paper's depth", "h to infinity", "both depths"
 INVALID = "invalid-derivation"
 
 
-def _agreeing_p(answer: dict) -> list[float]:
-    """The p at which every point of the claim agrees with the paper's law as h -> oo."""
+def _by_p(answer: dict) -> dict[float, bool]:
+    """Per p of the claim's points: whether every point there agrees with the paper's law as
+    h -> oo."""
     by_p: dict[float, bool] = {}
     for pt in answer.get("points", []):
         z = pt["z"]["paper"]
         by_p[pt["p"]] = by_p.get(pt["p"], True) and abs(z) < Z_BUDGET
-    return sorted(p for p, ok in by_p.items() if ok)
+    return by_p
+
+
+def _agreeing_p(answer: dict) -> list[float]:
+    """The p at which every point of the claim agrees with the paper's law as h -> oo."""
+    return sorted(p for p, ok in _by_p(answer).items() if ok)
+
+
+def _ps(ps) -> str:
+    return ", ".join(f"{p:g}" for p in sorted(ps))
 
 
 def _deviating_p(answer: dict) -> list[float]:
@@ -59,10 +69,9 @@ def regime_of(row: dict, verdict: str, rests_on: str) -> str | None:
     if rests_on != AT_DEPTH and answer.get("verdict") == "regime-limited":
         ps = _agreeing_p(answer)
         if ps:
-            return ("as h -> oo the paper's law agrees at p = "
-                    + ", ".join(f"{p:g}" for p in ps) + " only")
-        return "as h -> oo the claim holds at some of its points only: " + answer.get(
-            "summary", answer.get("evidence", ""))
+            return (f"as h -> oo the paper's law agrees at p = {_ps(ps)} only (of p = "
+                    f"{_ps(_by_p(answer))})")
+        return answer.get("summary") or answer.get("evidence", "")  # "... agrees at k/n points"
     return row.get("correction") or row.get("evidence") or None
 
 

@@ -92,3 +92,15 @@ def test_the_flagged_claims_are_counted_per_final_verdict():
     assert doc["summary"]["regime-limited"] == 2
     assert doc["summary_derivation_invalid"]["regime-limited"] == 1
     assert doc["summary_derivation_invalid"]["invalid-derivation"] == 0
+
+
+def test_regime_limited_says_which_p_were_tested():
+    """'agrees at p = 1, 3, 4, 6 only' must not read as a rejection of a p never tested."""
+    pts = [_point(1.5, 0.5), _point(3.0, 9.0), _point(6.0, 1.0)]
+    assert "(of p = 1.5, 3, 6)" in final_verdict(_row("holds", "regime-limited", pts))["regime"]
+
+
+def test_a_regime_without_an_agreeing_p_is_the_asymptotic_summary_once():
+    row = _row("holds", "regime-limited", [_point(1.5, 9.0)])
+    row["asymptotic"]["summary"] = "as h -> oo the paper's law agrees at 1/2 points"
+    assert final_verdict(row)["regime"] == "as h -> oo the paper's law agrees at 1/2 points"
