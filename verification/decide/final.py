@@ -69,8 +69,8 @@ def regime_of(row: dict, verdict: str, rests_on: str) -> str | None:
     if rests_on != AT_DEPTH and answer.get("verdict") == "regime-limited":
         ps = _agreeing_p(answer)
         if ps:
-            return (f"as h -> oo the paper's law agrees at p = {_ps(ps)} only (of p = "
-                    f"{_ps(_by_p(answer))})")
+            return (f"as h -> oo, of p = {_ps(_by_p(answer))}, the paper's law agrees at "
+                    f"p = {_ps(ps)} only")
         return answer.get("summary") or answer.get("evidence", "")  # "... agrees at k/n points"
     return row.get("correction") or row.get("evidence") or None
 

@@ -97,7 +97,7 @@ def test_the_flagged_claims_are_counted_per_final_verdict():
 def test_regime_limited_says_which_p_were_tested():
     """'agrees at p = 1, 3, 4, 6 only' must not read as a rejection of a p never tested."""
     pts = [_point(1.5, 0.5), _point(3.0, 9.0), _point(6.0, 1.0)]
-    assert "(of p = 1.5, 3, 6)" in final_verdict(_row("holds", "regime-limited", pts))["regime"]
+    assert "of p = 1.5, 3, 6," in final_verdict(_row("holds", "regime-limited", pts))["regime"]
 
 
 def test_a_regime_without_an_agreeing_p_is_the_asymptotic_summary_once():
