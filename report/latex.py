@@ -29,22 +29,25 @@ UNICODE = {
     "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
     "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
     "→": r"\ensuremath{\to}", "≪": r"\ensuremath{\ll}", "≫": r"\ensuremath{\gg}",
+    "∼": r"\ensuremath{\sim}",
 }
 # ASCII notation in evidence and data ("h -> oo", "+-", "<=") as the sign it stands for
 ASCII_SIGNS = ((" -> oo", " → ∞"), (" -> infinity", " → ∞"), ("->oo", "→∞"), (", oo)", ", ∞)"),
                (" -> ", " → "),
                ("+-", "±"),
-               ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
+               ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "), (" ~ ", " ∼ "))
 # a hyphen-minus as a number's sign, escaped ("-{}0.07", "(-{}3", "= -{}1"; in a long word with
 # its break point): not inside a word or number ("p-{}1", "1e-{}4", "0.5-{}1"); typeset as a minus
 MINUS = re.compile(r"(?<![\w.])(?<!-\{\})-\{\}(?:\\allowbreak\{\})?(?=\.?\d)")
 TEX_MINUS = r"\ensuremath{-}"
-# the checks' symbol names in prose, escaped ("A\_max", "v\_i", "omega", "mu\_1", "chi^2"), as
-# math: a Greek letter's name or one letter, a short subscript (inf: infinity), a square
+# the checks' symbol names in prose, escaped ("A\_max", "v\_i", "omega", "mu\_1", "chi^2",
+# "delta^p", "a^(1/p-1)"), as math: a Greek letter's name or one letter, a short subscript (inf:
+# infinity), a power (digits not followed by "/", one letter, a Greek name, or a short group)
 GREEK = ("alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nu|xi|rho|tau|phi|chi|"
          "psi|omega|Omega")
-SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?"
-                    r"(\\textasciicircum\{\}2)?(?!\w|\\_|\\textasciicircum)")
+POWER = rf"\\textasciicircum\{{\}}(\d+(?![/\d])|{GREEK}|[A-Za-z]|\([^()\\$]{{1,16}}\))"
+SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?(?:{POWER})?"
+                    r"(?!\w|\\_|\\textasciicircum)")
 # a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
 E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
@@ -118,13 +121,18 @@ def prose(value) -> Tex:
 
 def _symbol(m: re.Match) -> str:
     """One matched symbol name as inline math (a lone Latin letter without a subscript or a
-    square stays text: it is a word, "a", or a variable already plain)."""
-    base, sub, square = m[1], m[2], m[3]
-    if len(base) == 1 and not (sub or square):
+    power stays text: it is a word, "a", or a variable already plain)."""
+    base, sub, power = m[1], m[2], m[3]
+    if len(base) == 1 and not (sub or power):
         return m[0]
     tex = "\\" + base if len(base) > 1 else base
-    tex += "_{" + (r"\infty" if sub == "inf" else sub) + "}" if sub else ""
-    return r"\ensuremath{" + tex + ("^{2}" if square else "") + "}"
+    if sub:
+        sub = r"\infty" if sub == "inf" else "\\" + sub if re.fullmatch(GREEK, sub) else sub
+        tex += "_{" + sub + "}"
+    if power:
+        power = power[1:-1] if power.startswith("(") else power
+        tex += "^{" + ("\\" + power if re.fullmatch(GREEK, power) else power) + "}"
+    return r"\ensuremath{" + tex + "}"
 
 
 def _spaces(run: str) -> str:

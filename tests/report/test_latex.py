@@ -190,3 +190,13 @@ def test_first_clauses_never_cut_inside_parentheses():
                       "4.22); steel 2.2E+11 Pa, a long tail that is cut off here; and more"]]
     out = first_clauses(parts, 60)  # the old cut fell after "R = 1 mm"
     assert out.count("(") == out.count(")") and "Johnson" in out and "more" not in out
+
+
+def test_prose_typesets_powers_of_symbols_and_the_tilde_of_scaling():
+    from report.latex import prose
+
+    out = prose("eta delta^p; delta_1^(p-1); a^(1/p-1); C_nu; P ~ h; v ~ P^1/6")
+    for sym in (r"\ensuremath{\delta^{p}}", r"\ensuremath{\delta_{1}^{p-{}1}}",
+                r"\ensuremath{a^{1/p-{}1}}", r"\ensuremath{C_{\nu}}", r"\ensuremath{\sim}"):
+        assert sym in out, (sym, out)
+    assert r"P\textasciicircum{}1/6" in out  # "P^1/6" is ambiguous ASCII: left as written
