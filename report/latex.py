@@ -45,11 +45,12 @@ TEX_MINUS = r"\ensuremath{-}"
 # infinity), a power (digits not followed by "/", one letter, a Greek name, or a short group)
 GREEK = ("alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nu|xi|rho|tau|phi|chi|"
          "psi|omega|Omega")
-POWER = rf"\\textasciicircum\{{\}}(\d+(?![/\d])|{GREEK}|[A-Za-z]|\([^()\\$]{{1,16}}\))"
+POWER = (rf"\\textasciicircum\{{\}}(\d+(?![/\d])|{GREEK}|[A-Za-z]"
+         r"|\((?:[^()\\$]|\\ensuremath\{-\}){1,16}\))")
 SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?(?:{POWER})?"
                     r"(?!\w|\\_|\\textasciicircum)")
-# a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
-E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
+# a number in E notation, escaped (1.0342E+8, 2.5E-{}3, 1e12): mantissa, sign, exponent
+E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})?0*(\d+)(?!\w|\.\d)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
 # textcomp (each compiled with pdflatex); the rest of Unicode is written as [U+XXXX]
 NOT_SET_UP = {0xAD, 0x126, 0x127, 0x138, 0x13F, 0x140, 0x149, 0x166, 0x167, 0x17F}

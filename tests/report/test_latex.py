@@ -195,8 +195,16 @@ def test_first_clauses_never_cut_inside_parentheses():
 def test_prose_typesets_powers_of_symbols_and_the_tilde_of_scaling():
     from report.latex import prose
 
-    out = prose("eta delta^p; delta_1^(p-1); a^(1/p-1); C_nu; P ~ h; v ~ P^1/6")
+    out = prose("eta delta^p; delta_1^(p-1); a^(1/p-1); C_nu; P ~ h; v ~ P^1/6; N m^(-3/2)")
     for sym in (r"\ensuremath{\delta^{p}}", r"\ensuremath{\delta_{1}^{p-{}1}}",
-                r"\ensuremath{a^{1/p-{}1}}", r"\ensuremath{C_{\nu}}", r"\ensuremath{\sim}"):
+                r"\ensuremath{a^{1/p-{}1}}", r"\ensuremath{C_{\nu}}", r"\ensuremath{\sim}",
+                r"\ensuremath{m^{\ensuremath{-}3/2}}"):
         assert sym in out, (sym, out)
     assert r"P\textasciicircum{}1/6" in out  # "P^1/6" is ambiguous ASCII: left as written
+
+
+def test_e_notation_without_a_sign_is_a_power_of_ten_too():
+    from report.latex import prose
+
+    assert prose("h = 1e12") == r"h = 1\ensuremath{\times 10^{12}}"
+    assert prose("key 3e5a") == "key 3e5a"  # not a number
