@@ -24,7 +24,8 @@ SPECIALS = {
     "-": "-{}",  # no -- or --- ligatures (dashes)
 }
 UNICODE = {
-    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "−": "-", "–": "--", "—": "---",
+    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "−": r"\ensuremath{-}", "–": "--",
+    "—": "---",
     "≤": r"\ensuremath{\le}", "≥": r"\ensuremath{\ge}", "≈": r"\ensuremath{\approx}",
     "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
     "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
