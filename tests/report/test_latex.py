@@ -99,9 +99,9 @@ def _tex_or_fail():
 def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     _tex_or_fail()
     folder = tmp_path_factory.mktemp("roundtrip")
-    # each line ends in a bar: pdftotext joins a line that ends in a hyphen to the next (its
-    # dehyphenation), which would lose a string's trailing "-" (found: strings = [..., "-", "0"])
-    body = "\n".join(rf"\par Q{i}: {escape(s)}\textbar{{}}" for i, s in enumerate(strings))
+    # a sentinel after each string: pdftotext joins a line that ends in "-" to the next as a
+    # hyphenated word and drops the "-" (found with the string "-")
+    body = "\n".join(rf"\par Q{i}: {escape(s)} |" for i, s in enumerate(strings))
     (folder / "t.tex").write_text(
         "\\documentclass{article}\\usepackage[T1]{fontenc}\\usepackage{textcomp}"
         "\\usepackage{mathptmx}\\begin{document}\\raggedright\\hyphenpenalty=10000"
