@@ -138,7 +138,7 @@ def derivation() -> Derivation:
                     "one period there (Airy scaling)")
     d.growth, d.c_exponent = edge["growth"], edge["c_exponent"]
     d.peaks = {kind: d.add("integrate", ["eq10"],
-                           band_limited_peak(d.amplitude, s, d.alpha),
+                           _simplified(band_limited_peak(d.amplitude, s, d.alpha)),
                            f"the {kind} peak: WKB amplitude times the excited spectrum "
                            "integrated up to the band edge")
                for kind, s in d.spectral.items()}
