@@ -22,6 +22,7 @@ from report import figures as F
 from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
+from report.claims import verdict_table as _verdict_table
 from report.latex import Tex, escape, parts_tex, prose, render
 from store.atomic_file import write_text
 from theory.verdict import LATEX_COLOURS, Z_AGREE, Z_BUDGET, Z_TENSION
@@ -110,10 +111,7 @@ def exponent_rows(bundle) -> list[dict]:
 
 def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     """The CSV behind every table of the report, under data/."""
-    verdicts = F.write_csv(folder, "verdicts", ["claim", "paper_ref", "verdict", "correction",
-                                                "evidence"],
-                           [[c["id"], c["paper_ref"], c["verdict"], c["correction"] or "",
-                             c["evidence"]] for c in bundle.audit["claims"]])
+    verdicts = F.write_csv(folder, "verdicts", *_verdict_table(bundle.audit["claims"]))
     exponents = F.write_csv(folder, "exponent_table",
                             ["observable", "exponent", "theory_p1.5", "paper_value", "paper_err",
                              "ours", "stat_err", "sys_err", "z", "verdict"],
@@ -126,8 +124,14 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
                              [[r["observable"], r["paper_style"], r["stat"],
                                *(r["breakdown"].get(k) for k in parts), r["sys"]]
                               for r in exps])
-    counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims"],
-                         list(bundle.audit["summary"].items()))
+    counts = F.write_csv(folder, "verdict_counts", ["verdict", "claims", "derivation_invalid"],
+                         [[r["verdict"], r["final"], r["derivation_invalid"]]
+                          for r in S.counts(bundle)])
+    front = F.write_csv(folder, "front_speed", ["p", *FRONT_FIELDS],
+                        [[r["p"], *(r.get(k) for k in FRONT_FIELDS)]
+                         for r in (getattr(bundle, "front", None) or {}).get("rows", [])])
+    window = F.write_csv(folder, "window_check", ["observable_reading", "largest_rel_diff"],
+                         list(((getattr(bundle, "window", None) or {}).get("rel") or {}).items()))
     orders = F.write_csv(folder, "spectrum_orders",
                          ["p", "order_omega", "max_err_omega", "order_shape", "max_err_shape"],
                          [[s["p"], s["omega"]["order"], max(s["omega"]["errors"]),
@@ -138,7 +142,8 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
     depth = D.write_tables(bundle, folder) if getattr(bundle, "depth", None) else []
-    return [verdicts, exponents, systematic, counts, orders, digits, times, *depth]
+    return [verdicts, exponents, systematic, counts, front, window, orders, digits, times,
+            *depth]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -197,6 +202,7 @@ def _best_per_method(doc: dict, scene: str) -> list[tuple[str, float, float]]:
     return out
 
 
+FRONT_FIELDS = ("exponent", "stat_err", "sys_err", "err", "theory", "z", "points", "h_min")
 POINT_FIELDS = ("knob", "dt", "dt_omega", "rtol", "wall_s", "force_evals", "err_traj",
                 "err_obs", "err_exp", "err_exp_n_lead", "failed")
 

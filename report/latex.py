@@ -24,19 +24,34 @@ SPECIALS = {
     "-": "-{}",  # no -- or --- ligatures (dashes)
 }
 UNICODE = {
-    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "−": "-", "–": "--", "—": "---",
+    "±": r"\ensuremath{\pm}", "×": r"\ensuremath{\times}", "−": r"\ensuremath{-}", "–": "--",
+    "—": "---",
     "≤": r"\ensuremath{\le}", "≥": r"\ensuremath{\ge}", "≈": r"\ensuremath{\approx}",
     "µ": r"\ensuremath{\mu}", "°": r"\ensuremath{^\circ}", "’": "'", "‘": "`", "“": "``",
     "”": "''", "…": r"\ldots{}", "∞": r"\ensuremath{\infty}", " ": "~",
     "→": r"\ensuremath{\to}", "≪": r"\ensuremath{\ll}", "≫": r"\ensuremath{\gg}",
+    "∼": r"\ensuremath{\sim}",
 }
 # ASCII notation in evidence and data ("h -> oo", "+-", "<=") as the sign it stands for
 ASCII_SIGNS = ((" -> oo", " → ∞"), (" -> infinity", " → ∞"), ("->oo", "→∞"), (", oo)", ", ∞)"),
                (" -> ", " → "),
                ("+-", "±"),
-               ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "))
-# a number in E notation, escaped (1.0342E+8, 2.5E-{}3): mantissa, sign, exponent
-E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})0*(\d+)(?!\w)")
+               ("<=", "≤"), (">=", "≥"), (" >> ", " ≫ "), (" << ", " ≪ "), (" ~ ", " ∼ "))
+# a hyphen-minus as a number's sign, escaped ("-{}0.07", "(-{}3", "= -{}1"; in a long word with
+# its break point): not inside a word or number ("p-{}1", "1e-{}4", "0.5-{}1"); typeset as a minus
+MINUS = re.compile(r"(?<![\w.])(?<!-\{\})-\{\}(?:\\allowbreak\{\})?(?=\.?\d)")
+TEX_MINUS = r"\ensuremath{-}"
+# the checks' symbol names in prose, escaped ("A\_max", "v\_i", "omega", "mu\_1", "chi^2",
+# "delta^p", "a^(1/p-1)"), as math: a Greek letter's name or one letter, a short subscript (inf:
+# infinity), a power (digits not followed by "/", one letter, a Greek name, or a short group)
+GREEK = ("alpha|beta|gamma|delta|Delta|epsilon|zeta|eta|theta|lambda|mu|nu|xi|rho|tau|phi|chi|"
+         "psi|omega|Omega")
+POWER = (rf"\\textasciicircum\{{\}}(\d+(?![/\d])|{GREEK}|[A-Za-z]"
+         r"|\((?:[^()\\$]|\\ensuremath\{-\}){1,16}\))")
+SYMBOL = re.compile(rf"(?<![\w\\{{])({GREEK}|[A-Za-z])(?:\\_([A-Za-z0-9]{{1,4}}))?(?:{POWER})?"
+                    r"(?!\w|\\_|\\textasciicircum)")
+# a number in E notation, escaped (1.0342E+8, 2.5E-{}3, 1e12): mantissa, sign, exponent
+E_NUMBER = re.compile(r"(?<![\w.])(\d(?:\.\d+)?)[Ee](?:\+|(-)\{\})?0*(\d+)(?!\w|\.\d)")
 # Latin-1 and Latin Extended-A letters and signs LaTeX's utf8 input typesets with T1 and
 # textcomp (each compiled with pdflatex); the rest of Unicode is written as [U+XXXX]
 NOT_SET_UP = {0xAD, 0x126, 0x127, 0x138, 0x13F, 0x140, 0x149, 0x166, 0x167, 0x17F}
@@ -73,8 +88,9 @@ def _breakable(word: str) -> str:
     return "".join(_char(c) + (r"\allowbreak{}" if c in ",;/*=+-)]" else "") for c in word)
 
 
-def escape(value) -> Tex:
-    """Any value as LaTeX text: specials, control and non-ASCII characters made literal.
+def escape(value, minus: bool = True) -> Tex:
+    """Any value as LaTeX text: specials, control and non-ASCII characters made literal, a
+    number's sign a minus (``minus=False``: every hyphen kept, for commands and file names).
 
     A ``Tex`` passes unchanged (so escaping is never applied twice); None is empty.
     """
@@ -82,22 +98,43 @@ def escape(value) -> Tex:
         return value
     if value is None:
         return Tex("")
-    text = number(value) if isinstance(value, float) else str(value)
+    if isinstance(value, float):
+        return prose(value)  # a number: E notation typeset too
+    text = str(value)
     out = "".join(_breakable(w) if w.strip() else _spaces(w) for w in re.split(r"(\s+)", text))
+    out = MINUS.sub(lambda m: TEX_MINUS, out) if minus else out
     return Tex(out.replace(",,", ",{},").replace(",,", ",{},"))  # no ,, ligature
 
 
 def prose(value) -> Tex:
     """Evidence or other prose from data as LaTeX: ``escape`` (which keeps every character),
     after the ASCII notation of the checks ("h -> oo", "+-", "<=") is turned into the signs
-    it stands for, and with numbers in E notation typeset as powers of ten."""
+    it stands for, with numbers in E notation typeset as powers of ten and the checks' symbol
+    names ("A_max", "v_i", "omega", "mu_1", "chi^2") as symbols."""
     if isinstance(value, Tex) or value is None:
         return escape(value)
     text = number(value) if isinstance(value, float) else str(value)
     for ascii_sign, sign in ASCII_SIGNS:
         text = text.replace(ascii_sign, sign)
-    return Tex(E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
-                            escape(text)))
+    out = E_NUMBER.sub(lambda m: rf"{m[1]}\ensuremath{{\times 10^{{{m[2] or ''}{m[3]}}}}}",
+                       escape(text))
+    return Tex(SYMBOL.sub(_symbol, out))
+
+
+def _symbol(m: re.Match) -> str:
+    """One matched symbol name as inline math (a lone Latin letter without a subscript or a
+    power stays text: it is a word, "a", or a variable already plain)."""
+    base, sub, power = m[1], m[2], m[3]
+    if len(base) == 1 and not (sub or power):
+        return m[0]
+    tex = "\\" + base if len(base) > 1 else base
+    if sub:
+        sub = r"\infty" if sub == "inf" else "\\" + sub if re.fullmatch(GREEK, sub) else sub
+        tex += "_{" + sub + "}"
+    if power:
+        power = power[1:-1] if power.startswith("(") else power
+        tex += "^{" + ("\\" + power if re.fullmatch(GREEK, power) else power) + "}"
+    return r"\ensuremath{" + tex + "}"
 
 
 def _spaces(run: str) -> str:
@@ -121,8 +158,24 @@ def fixed(x, decimals: int = 4) -> str:
     return out.lstrip("-") if float(out) == 0 else out  # no "-0.0000"
 
 
+LARGE = 1e4  # a fixed-decimal number this large prints three significant digits (z = -7.96e4)
+
+
+def tex_number(x, digits: int = 4) -> Tex:
+    """``number`` typeset: E notation as a power of ten, the sign a minus (the template's
+    ``number`` filter)."""
+    return prose(number(x, digits))
+
+
+def tex_fixed(x, decimals: int = 4) -> Tex:
+    """``fixed`` typeset; beyond LARGE in size, three significant digits as a power of ten
+    (the template's ``fixed`` filter)."""
+    big = isinstance(x, (int, float)) and math.isfinite(x) and abs(x) >= LARGE
+    return tex_number(x, 3) if big else escape(fixed(x, decimals))
+
+
 def texttt(value) -> Tex:
-    return Tex(r"\texttt{" + escape(value) + "}")
+    return Tex(r"\texttt{" + escape(value, minus=False) + "}")
 
 
 def _finalize(value):
@@ -140,7 +193,8 @@ def environment() -> jinja2.Environment:
         trim_blocks=True, lstrip_blocks=True, autoescape=False,
         finalize=_finalize, undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
     )
-    env.filters.update(e=escape, tex=Tex, number=number, fixed=fixed, tt=texttt, prose=prose)
+    env.filters.update(e=escape, tex=Tex, number=tex_number, fixed=tex_fixed, tt=texttt,
+                       prose=prose)
     return env
 
 
@@ -190,8 +244,8 @@ def parts_tex(parts: list) -> Tex:
 
 def first_clauses(parts: list, width: int) -> Tex:
     """The first clauses ("; "-separated) of split evidence, at most ``width`` characters of
-    text and formulas (the first clause always), as LaTeX."""
-    out, used = [], 0
+    text and formulas (the first clause always; never cut inside parentheses), as LaTeX."""
+    out, used, depth = [], 0, 0  # depth: parentheses open in the text so far (never cut there)
     for kind, chunk in parts:
         if kind == "math":
             out.append([kind, chunk])
@@ -199,8 +253,9 @@ def first_clauses(parts: list, width: int) -> Tex:
             continue
         pieces = chunk.split("; ")
         for i, piece in enumerate(pieces):
-            if i and (used + len(piece) > width):
+            if i and depth == 0 and (used + len(piece) > width):
                 return parts_tex(out)
             out.append(["text", ("; " if i else "") + piece])
             used += len(piece)
+            depth += piece.count("(") - piece.count(")")
     return parts_tex(out)

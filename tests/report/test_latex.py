@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from report.latex import (
     LATIN,
     SPECIALS,
+    TEX_MINUS,
     UNICODE,
     Tex,
     environment,
@@ -32,7 +33,7 @@ LETTERS = sorted(c for c in LATIN if ord(c) <= 0xFF and unicodedata.category(c).
 TEXT = st.text(alphabet=st.one_of(st.characters(min_codepoint=32, max_codepoint=126),
                                   st.sampled_from(LETTERS)), max_size=60)
 ANY = st.text(max_size=60)
-SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}"},
+SEQUENCES = sorted(set(SPECIALS.values()) | set(UNICODE.values()) | {r"\allowbreak{}", TEX_MINUS},
                    key=len, reverse=True)
 
 
@@ -111,8 +112,8 @@ def test_round_trip_through_pdflatex(tmp_path_factory, strings):
     assert run.returncode == 0, run.stdout[-2000:]
     text = subprocess.run(["pdftotext", "t.pdf", "-"], cwd=folder, capture_output=True,
                           text=True, timeout=60).stdout
-    def flat(x: str) -> str:
-        return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x))
+    def flat(x: str) -> str:  # a number's sign is typeset as a minus, which extracts as U+2212
+        return re.sub(r"\s+", "", unicodedata.normalize("NFKC", x)).replace("\u2212", "-")
 
     for i, s in enumerate(strings):
         assert flat(f"Q{i}:{s}|") in flat(text), (s, text)
@@ -141,3 +142,69 @@ def test_fixed_never_prints_a_negative_zero():
     from report.latex import fixed
 
     assert fixed(-0.00001) == "0.0000" and fixed(-0.5, 1) == "-0.5"
+
+
+@pytest.mark.parametrize("text,minus", [
+    ("z = -0.8", 1), ("(-0.0740, -0.0835)", 2), ("[-1, 3)", 1), ("x=-.5", 1), (-0.074, 1),
+    ("p-1", 0), ("(p-1)(p-3)", 0), ("0.5-1", 0), ("1.2E-3", 0), ("--N 5", 0),
+    ("a_very_long_word_with_no_space(-0.5,-0.3)", 2)])
+def test_a_numbers_sign_is_a_minus_and_a_hyphen_stays_one(text, minus):
+    from report.latex import prose
+
+    out = prose(text)
+    assert out.count(TEX_MINUS) == minus, out
+    # a hyphen before a digit outside a word, a number or a power of ten's braces
+    assert re.search(r"(?<![\w.{])-(\{\})?(\\allowbreak\{\})?\.?\d", out) is None, out
+
+
+def test_commands_keep_their_hyphens():
+    from report.latex import texttt
+
+    assert TEX_MINUS not in texttt("granaudit depth --h-max -1")
+
+
+def test_the_templates_numbers_are_typeset_with_sensible_digits():
+    env = environment()
+    out = env.from_string(r"\VAR{h|number} \VAR{e|number(1)} \VAR{z|fixed(1)} \VAR{s|fixed(1)}"
+                          ).render(h=1e12, e=3e-6, z=-79628.4, s=-1.53)
+    assert out == (r"1\ensuremath{\times 10^{12}} 3\ensuremath{\times 10^{-6}} "
+                   r"\ensuremath{-}7.96\ensuremath{\times 10^{4}} \ensuremath{-}1.5")
+
+
+def test_prose_typesets_the_checks_symbol_names():
+    from report.latex import prose
+
+    out = prose("A_max at v_i = 0.1; omega = v/A; chi^2 = 4.45; mu_1; X_inf; theta and a word")
+    for sym in (r"\ensuremath{A_{max}}", r"\ensuremath{v_{i}}", r"\ensuremath{\omega}",
+                r"\ensuremath{\chi^{2}}", r"\ensuremath{\mu_{1}}", r"\ensuremath{X_{\infty}}",
+                r"\ensuremath{\theta}"):
+        assert sym in out, (sym, out)
+    assert r"\_" not in out and "textasciicircum" not in out
+    assert prose("metadata and a theorem") == "metadata and a theorem"  # words stay words
+
+
+def test_first_clauses_never_cut_inside_parentheses():
+    from report.latex import first_clauses
+
+    parts = [["text", "a parameter; 9.8E+9 Pa for d = 1 mm (6.9E+9 Pa if R = 1 mm; Johnson eq. "
+                      "4.22); steel 2.2E+11 Pa, a long tail that is cut off here; and more"]]
+    out = first_clauses(parts, 60)  # the old cut fell after "R = 1 mm"
+    assert out.count("(") == out.count(")") and "Johnson" in out and "more" not in out
+
+
+def test_prose_typesets_powers_of_symbols_and_the_tilde_of_scaling():
+    from report.latex import prose
+
+    out = prose("eta delta^p; delta_1^(p-1); a^(1/p-1); C_nu; P ~ h; v ~ P^1/6; N m^(-3/2)")
+    for sym in (r"\ensuremath{\delta^{p}}", r"\ensuremath{\delta_{1}^{p-{}1}}",
+                r"\ensuremath{a^{1/p-{}1}}", r"\ensuremath{C_{\nu}}", r"\ensuremath{\sim}",
+                r"\ensuremath{m^{\ensuremath{-}3/2}}"):
+        assert sym in out, (sym, out)
+    assert r"P\textasciicircum{}1/6" in out  # "P^1/6" is ambiguous ASCII: left as written
+
+
+def test_e_notation_without_a_sign_is_a_power_of_ten_too():
+    from report.latex import prose
+
+    assert prose("h = 1e12") == r"h = 1\ensuremath{\times 10^{12}}"
+    assert prose("key 3e5a") == "key 3e5a"  # not a number

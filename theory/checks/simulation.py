@@ -47,7 +47,7 @@ def _chain_length(c, claims):
     strain = sp.N(d_N / grain["diameter"], 3)
     return verdict(c, "not-checkable", f"a parameter: {N} grains of {size_mm} mm "
                    f"= {sp.N(N * dens['diameter_m'], 3)} m; bottom overlap (p=3/2) {d_N} program "
-                   f"units = {d_um} um, strain {strain}; sound speed there {speed} m/s",
+                   f"units = {d_um} µm, strain {strain}; sound speed there {speed} m/s",
                    rules=("unit conversion",))
 
 
@@ -97,7 +97,7 @@ def _elastic(c, claims):
                           c.asserted["eta"])
     ok = same(c.asserted["eta"].subs(p, M.HERTZ_P), sp.Rational(5, 2) * c.asserted["b"])
     return verdict(c, "not-checkable" if ok else "fails", f"a parameter; at p=3/2 eta = "
-                   f"{mod['eta_SI']} N/m^1.5, i.e. E/(1-nu^2) = {mod['E_plane_if_diameter']} Pa "
+                   f"{mod['eta_SI']} N m^(-3/2), i.e. E/(1-nu^2) = {mod['E_plane_if_diameter']} Pa "
                    f"for d = 1 mm ({mod['E_plane_if_radius']} Pa if R = 1 mm; Johnson eq. "
                    f"4.22); steel {mod['typical']['steel']}, glass {mod['typical']['glass']} Pa: "
                    "a soft material", rules=("unit conversion",))
@@ -162,7 +162,8 @@ def _agreement(c, claims):
         zs[a["observable"]] = z_score(a["observable"], a["value"], a["err"], c.asserted["p"])[1]
     worst = max(abs(z) for z in zs.values())
     chi2 = sum(z**2 for z in zs.values())
-    return verdict(c, decide(worst <= Z_AGREE), "z = (fit - theory)/err: " + ", ".join(
+    return verdict(c, decide(worst <= Z_AGREE), "the paper's own fits at its chain length, "
+        "z = (fit - formula)/(paper's error): " + ", ".join(
         f"{k} {sp.N(z, 3)}" for k, z in zs.items()) + f"; chi^2 = {sp.N(chi2, 3)} for 4; "
         f"|z| <= {Z_AGREE}", rules=("statistics",))
 

@@ -73,3 +73,34 @@ def test_a_deviation_claims_regime_is_where_the_velocity_deviates():
     row = _row("holds", "regime-limited", pts) | {"request": {"kind": "deviation-at-large-p"}}
     assert "deviates" in final_verdict(row)["regime"] and "p = 6 only" in final_verdict(row)[
         "regime"]
+
+
+@pytest.mark.parametrize("at_depth,asym,flag", [
+    ("invalid-derivation", "regime-limited", True), ("regime-limited", "invalid-derivation", True),
+    ("invalid-derivation", "fails", True), ("invalid-derivation", "holds", False),
+    ("invalid-derivation", None, False), ("regime-limited", "holds", False)])
+def test_a_hidden_invalid_derivation_is_flagged_beside_the_final_verdict(at_depth, asym, flag):
+    f = final_verdict(_row(at_depth, asym, [_point(1.5, 0.0)]))
+    assert f["derivation_invalid"] is flag
+    assert (f["verdict"] == "invalid-derivation") is (not flag and "invalid-derivation" in
+                                                      (at_depth, asym))
+
+
+def test_the_flagged_claims_are_counted_per_final_verdict():
+    doc = with_final({"claims": [_row("invalid-derivation", "regime-limited", [_point(2, 9)]),
+                                 _row("regime-limited"), _row("invalid-derivation")]})
+    assert doc["summary"]["regime-limited"] == 2
+    assert doc["summary_derivation_invalid"]["regime-limited"] == 1
+    assert doc["summary_derivation_invalid"]["invalid-derivation"] == 0
+
+
+def test_regime_limited_says_which_p_were_tested():
+    """'agrees at p = 1, 3, 4, 6 only' must not read as a rejection of a p never tested."""
+    pts = [_point(1.5, 0.5), _point(3.0, 9.0), _point(6.0, 1.0)]
+    assert "of p = 1.5, 3, 6," in final_verdict(_row("holds", "regime-limited", pts))["regime"]
+
+
+def test_a_regime_without_an_agreeing_p_is_the_asymptotic_summary_once():
+    row = _row("holds", "regime-limited", [_point(1.5, 9.0)])
+    row["asymptotic"]["summary"] = "as h -> oo the paper's law agrees at 1/2 points"
+    assert final_verdict(row)["regime"] == "as h -> oo the paper's law agrees at 1/2 points"
