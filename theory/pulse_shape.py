@@ -7,7 +7,8 @@ limit [HJK eq. 5] has the free-top modes ``h^xi J_{-nu}(lambda zeta h^gamma)`` [
 with the weight m and summed against the impulse m v_i on the top grain, their retarded half
 is, in the frame of the front s = t - tau_h,
 
-    u_h(s) = (1/pi) Re int_0^oo C h^(xi - gamma/2) (-i omega)^beta e^(i omega^3 D_h - i omega s) d omega,
+    u_h(s) = (1/pi) Re int_0^oo C h^(xi - gamma/2) (-i omega)^beta
+             e^(i omega^3 D_h - i omega s) d omega,
 
 beta = -nu - 1/2, with the lattice's cubic dispersion D_h = sum_{j<h} 1/(24 c_j^3) (theory/
 lattice_dispersion.py) on top.  Scaled by (3 D_h)^(1/3) this is a Weyl fractional derivative of
@@ -54,13 +55,15 @@ def exponent_a() -> sp.Expr:
 
 
 def stiffness_prefactor() -> sp.Expr:
-    """``K = k_n / n^a``, k_n = dF/ddelta = p eta delta_n^(p-1) at the static overlap [HJK eq. 19]."""
+    """``K = k_n / n^a``, k_n = dF/ddelta = p eta delta_n^(p-1) at the static overlap
+    [HJK eq. 19]."""
     k_n = M.p * M.eta * M.static_overlap(M.n) ** (M.p - 1)
     return simplify_positive(k_n / M.n ** exponent_a())
 
 
 def mode(values: dict) -> sp.Expr:
-    """The free-top mode ``h^xi J_{-nu}(lambda zeta h^gamma)`` of ``(K h^a u')' + m zeta^2 u = 0``."""
+    """The free-top mode ``h^xi J_{-nu}(lambda zeta h^gamma)`` of ``(K h^a u')' + m zeta^2 u
+    = 0`` [HJK eq. 7]."""
     lam = sp.sqrt(M.m / K) / values["gamma"]
     return M.h ** values["xi"] * sp.besselj(-values["nu"], lam * M.zeta * M.h ** values["gamma"])
 
@@ -82,9 +85,9 @@ def retarded_sum(top: sp.Expr, env: sp.Expr, norm: sp.Expr) -> sp.Expr:
 
 
 def named_constant(values: dict) -> sp.Expr:
-    """``C = sqrt(pi/2) gamma (2/lambda)^nu lambda^(3/2) / Gamma(1 - nu)``, lambda = sqrt(m/K)/gamma:
-    (pi/2) m phi0 E / (N zeta^(1+beta)) with phi0 = (lambda zeta/2)^-nu/Gamma(1-nu), E =
-    sqrt(2/(pi lambda zeta)), N = m/(gamma lambda^2 zeta)."""
+    """``C = sqrt(pi/2) gamma (2/lambda)^nu lambda^(3/2) / Gamma(1 - nu)``, lambda =
+    sqrt(m/K)/gamma: (pi/2) m phi0 E / (N zeta^(1+beta)) with phi0 = (lambda zeta/2)^-nu /
+    Gamma(1-nu), E = sqrt(2/(pi lambda zeta)), N = m/(gamma lambda^2 zeta) [HJK eq. 7]."""
     gam, nu = values["gamma"], values["nu"]
     lam = sp.sqrt(M.m / K) / gam
     return sp.sqrt(sp.pi / 2) * gam * (2 / lam) ** nu * lam ** sp.Rational(3, 2) / sp.gamma(1 - nu)
@@ -113,7 +116,10 @@ def dispersion_sum() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     and the constant zeta(s) that the first grains fix (s != 1; s = 1, p = 3: ln h + gamma_E)."""
     s = sp.Rational(3, 2) * exponent_a()
     pre = (M.m / K) ** sp.Rational(3, 2) / 24
-    exact = pre * (sp.zeta(s) - sp.zeta(s, M.h))
+    # s = 1 (p = 3): zeta(s) - zeta(s, h) -> psi(h) + gamma_E: the Laurent terms 1/(s - 1) of
+    # both cancel, their constants are gamma_E and -psi(h) (DLMF 25.2.4, DLMF section 25.11)
+    exact = pre * sp.Piecewise((sp.digamma(M.h) + sp.EulerGamma, sp.Eq(M.p, 3)),
+                               (sp.zeta(s) - sp.zeta(s, M.h), True))
     large = pre * (M.h ** (1 - s) / (1 - s) + sp.zeta(s))
     return exact, large, s
 
@@ -122,13 +128,14 @@ def airy_series_term() -> sp.Expr:
     """The j-th Maclaurin term of A_mu(x) (module doc), integrated on the ray k = r e^(i pi/6)
     where e^(i k^3/3) = e^(-r^3/3): (-i k)^mu = e^(-i pi mu/3) r^mu and e^(i k x) expanded."""
     moment = sp.integrate(R ** (MU + J) * sp.exp(-R**3 / 3), (R, 0, sp.oo), conds="none")
-    phase = sp.pi / 6 - sp.pi * MU / 3 + 2 * sp.pi * J / 3  # arg of e^(-i pi mu/3) e^(i pi/6) (i e^(i pi/6))^j
+    # the argument of e^(-i pi mu/3) e^(i pi/6) (i e^(i pi/6))^j
+    phase = sp.pi / 6 - sp.pi * MU / 3 + 2 * sp.pi * J / 3
     return simplify_positive(sp.cos(phase) * moment / sp.pi) * X**J / sp.factorial(J)
 
 
 def scaled_pulse(c: sp.Expr, beta: sp.Expr, k: int) -> sp.Expr:
-    """d^k u/ds^k = C (3 D)^(-(beta + k + 1)/3) A_{beta + k}(-s/(3D)^(1/3)): omega = kappa (3D)^(-1/3)
-    maps omega^3 D to kappa^3/3, and (-i omega)^k is the k-th s-derivative."""
+    """d^k u/ds^k = C (3 D)^(-(beta + k + 1)/3) A_{beta + k}(-s/(3D)^(1/3)): omega =
+    kappa (3D)^(-1/3) maps omega^3 D to kappa^3/3, and (-i omega)^k is the k-th s-derivative."""
     return c * (3 * D) ** (-(beta + k + 1) / 3) * AIRY(beta + k, -S / (3 * D) ** sp.Rational(1, 3))
 
 
@@ -190,6 +197,9 @@ def derivation() -> Derivation:
     d.s, d.g = s, sp.factor(1 - s)
     d.term = d.add("integrate", ["eq7"], airy_series_term(),
                    "the Maclaurin term of A_mu on the ray k = r e^(i pi/6)", key="airy series")
+    d.pole_term = d.add("limit", ["eq7"], sp.limit(d.term.subs(J, 0), MU, -1),
+                        "its j = 0 term at mu = -1 (Gamma's pole times cos = 0): int_0^oo Ai",
+                        key="airy series at mu = -1")
     d.u = d.add("substitute", ["eq3", "eq7"], scaled_pulse(d.C, d.beta, 0),
                 "u per unit impulse (times h^(xi - gamma/2)) in the front's frame", key="u")
     d.v = d.add("differentiate", ["eq3", "eq7"], scaled_pulse(d.C, d.beta, 1),
@@ -213,11 +223,15 @@ def _peaks(d: Derivation) -> None:
                           key="shape ratio")
     growth = d.D_large.subs(sp.zeta(d.s), 0)  # d h^g / g: the growing part (p < 3)
     d.d_coef = simplify_positive(growth / M.h**d.g)
-    d.X_A = d.add("power counting", ["eq10"], sp.factor(d.amplitude_exponent - d.g * (b + 1) / 3),
-                  "X_A with D_h ~ d h^g (p < 3)", key="X_A")
-    d.X_v = d.add("power counting", ["eq10"], sp.factor(d.X_A - d.g / 3),
-                  "X_v = X_A - g/3: v is u's s-derivative", key="X_v")
-    for name, peak, x in (("X_A", d.A_max, d.X_A), ("X_v", d.v_max, d.X_v)):
+    grows = M.p < 3  # g > 0; at p = 3 D_h ~ ln h (no power), beyond it D_h -> a constant
+    x_a = sp.factor(d.amplitude_exponent - d.g * (b + 1) / 3)
+    x_v = sp.factor(x_a - d.g / 3)
+    bounded = (d.amplitude_exponent, True)
+    d.X_A = d.add("power counting", ["eq10"], sp.Piecewise((x_a, grows), bounded),
+                  "X_A: D_h ~ d h^g for p < 3; D_h bounded (up to ln h at p = 3) beyond", key="X_A")
+    d.X_v = d.add("power counting", ["eq10"], sp.Piecewise((x_v, grows), bounded),
+                  "X_v = X_A - g/3 for p < 3 (v is u's s-derivative)", key="X_v")
+    for name, peak, x in (("X_A", d.A_max, x_a), ("X_v", d.v_max, x_v)):
         counted = exponent_of(peak.subs(D, d.d_coef * M.h**d.g), M.h)
         if not vanishes(counted - x)[0]:
             raise ArithmeticError(f"{name} = {x} is not the power of h in {peak}")
@@ -234,9 +248,19 @@ def _peaks(d: Derivation) -> None:
                       "not derived; at p >= 3 it does not fall with h", key="correction")
 
 
-def at(p) -> dict[str, sp.Expr]:
-    """The closed form's named expressions at one p (program units still symbolic in eta, m, g)."""
+AIRY_VALUES = sp.symbols("A_u A_v", real=True)  # A_beta(x_u), A_{beta+1}(x_v) as numbers
+NUMERIC_ARGS = (M.p, M.eta, M.m, M.g, M.h, D, X_U, X_V, *AIRY_VALUES)
+
+
+def numeric_forms() -> dict[str, sp.Expr]:
+    """The closed form's expressions for the bridge: K substituted, A at the zeros as symbols
+    A_u, A_v; every free symbol among NUMERIC_ARGS (numerics/closed_pulse.py lambdifies them)."""
     d = derivation()
-    names = ("beta", "C", "phase", "X_A", "X_v", "C_A", "C_v", "shape_ratio", "D_exact",
-             "epsilon", "term", "g", "s")
-    return {k: sp.sympify(getattr(d, k)).subs(K, d.K).subs(M.p, p) for k in names}
+    at_zero = {X_U: AIRY_VALUES[0], X_V: AIRY_VALUES[1]}  # A(beta, x_u), A(beta + 1, x_v)
+    names = ("beta", "C", "X_A", "X_v", "C_A", "C_v", "A_max", "v_max", "shape_ratio",
+             "D_exact", "epsilon", "g", "amplitude_exponent")
+    out = {k: sp.sympify(getattr(d, k)).replace(AIRY, lambda mu, x: at_zero[x]).subs(K, d.K)
+           for k in names}
+    out["delay"] = d.delay
+    out["c_1"] = sp.sqrt(d.K / M.m)
+    return out
