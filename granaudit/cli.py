@@ -19,6 +19,7 @@ SUBCOMMANDS = {
     "exponents": "fitted depth exponents of one scene, with errors, against theory",
     "sweep": "exponents over ranges of p and v_i",
     "depth": "running exponents against depth and the exponents as h -> infinity",
+    "pulse": "the leading pulse in closed form against the deep propagator",
     "check-formula": "a candidate exponent formula in p against simulations",
     "precision": "speed against error of every numerical method",
     "report": "the whole audit as LaTeX (and PDF where TeX is installed)",

@@ -264,3 +264,13 @@ def numeric_forms() -> dict[str, sp.Expr]:
     out["delay"] = d.delay
     out["c_1"] = sp.sqrt(d.K / M.m)
     return out
+
+
+def formulas() -> dict[str, str]:
+    """The closed form's named results as LaTeX (the command line and the report print them)."""
+    from theory.latex import to_latex
+
+    d = derivation()
+    names = ("C", "beta", "phase", "D_exact", "D_large", "term", "u", "v", "A_max", "v_max",
+             "shape_ratio", "X_A", "X_v", "C_A", "C_v", "epsilon")
+    return {k: to_latex(getattr(d, k)) for k in names}

@@ -1,0 +1,60 @@
+"""``granaudit pulse``: the leading pulse in closed form (theory/pulse_shape.py) beside the deep
+propagator at depth --h (verification/measure/pulse.py): exponents, prefactors C_A, C_v, the
+shape ratio, relative differences and the derivation's bound on them (exit 1 beyond it)."""
+
+from __future__ import annotations
+
+from granaudit.output import emit_json, emit_table
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--p", type=float, default=1.5, help="contact exponent (>= 1, default 1.5)")
+    parser.add_argument("--vi", type=float, default=1.0,
+                        help="impulse (> 0, default 1: the linear limit per unit impulse)")
+    parser.add_argument("--h", type=float, default=None,
+                        help="depth of the comparison (default 1e12)")
+    parser.add_argument("--trend", action="store_true",
+                        help="also the differences at 1e8, 1e10, 1e12 and kappa = rel/eps_h")
+
+
+def compute(args) -> dict:
+    from numerics.closed_pulse import check_p
+    from numerics.propagator import check_input
+    from theory.pulse_shape import formulas
+    from verification.measure import pulse
+
+    h = pulse.H_DEFAULT if args.h is None else args.h
+    check_p(args.p)
+    check_input(args.p, args.vi)
+    pulse.check_depth(h)
+    doc = pulse.compare(args.p, h, args.vi)
+    doc["formulas"] = formulas()
+    if args.trend:
+        doc["trend"] = pulse.trend(args.p)
+    return doc
+
+
+def _fmt(x) -> str:
+    return "-" if x is None else f"{x:.8g}"
+
+
+def run(args) -> int:
+    doc = compute(args)
+    ok = doc["within_bound"] or not doc["applies"]
+    if args.json:
+        emit_json(doc)
+        return 0 if ok else 1
+    cf, deep, rel = doc["closed_form"], doc["deep"], doc["rel_diff"]
+    print(f"closed form, p = {doc['p']:g}: X_A = {doc['X_A']:.6g}, X_v = {doc['X_v']:.6g}, "
+          f"C_A = {_fmt(doc['C_A'])}, C_v = {_fmt(doc['C_v'])}, shape ratio "
+          f"{doc['shape_ratio']:.8g}" + ("" if doc["applies"] else
+                                         " (p >= 3: D_h does not grow, no prefactor)"))
+    rows = [[k, _fmt(cf.get(k, doc["shape_ratio"])), _fmt(deep[k]), f"{rel[k]:+.3e}"]
+            for k in ("A_max", "v_max", "shape_ratio")]
+    emit_table(f"finite-depth closed form against the deep propagator at h = {cf['h']:.3g} "
+               f"(v_i = {doc['v_i']:g}, bound eps_h = {doc['bound']:.3g})",
+               ["observable", "closed form", "deep", "relative difference"], rows)
+    for row in doc.get("trend", {}).get("rows", []):
+        print(f"h = {row['h']:.0e}: eps_h {row['epsilon']:.3e}, rel "
+              + ", ".join(f"{k} {v:+.3e}" for k, v in row["rel_diff"].items()))
+    return 0 if ok else 1

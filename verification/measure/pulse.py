@@ -1,0 +1,150 @@
+"""The leading pulse in closed form (theory/pulse_shape.py, numerics/closed_pulse.py) held
+against the deep propagator (numerics/propagator.py) and, at p = 1, against the exact Bessel
+solution of the uniform chain (numerics/linear.py's v_n = v_i nu J_nu(tau)/(tau/2), nu =
+2h - 1, tau = 2 omega0 t, by DLMF 10.20.4 in numerics/bessel_uniform.py).
+
+The closed form compared is its finite-depth form (D_h exact, the first grains' constant
+included); the power laws C_A v_i h^X_A, C_v v_i h^X_v are given beside it.  The derivation
+states the form of the leading correction, relative ``kappa eps_h`` with eps_h = (omega_h/c_1)^2
+and kappa of order one, not its coefficient: ``trend`` measures kappa and the power q of
+|rel| ~ eps^q on several depths and says at which depth kappa eps_h reaches TARGET.  Per unit
+impulse, linear limit, program units.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mpmath as mp
+
+from numerics.bessel_uniform import besselj_uniform
+from numerics.closed_pulse import ClosedPulse, check_p
+from numerics.propagator import H_MAX, Propagator, TransformFailure, check_input
+from numerics.pulse_peaks import leading_peaks
+
+H_DEFAULT = 1e12  # the issue's depth
+H_MIN = 1e4  # the validated depth: below, eps_h > 0.2 at p = 1.5 (the closed form is h -> oo)
+TREND = (1e8, 1e10, 1e12)  # the closing note's depths
+TARGET = 1e-3  # the issue's relative agreement
+BOUND = 1.0  # |rel| <= BOUND eps_h: "kappa of order one" (measured 0.04..0.12 at p <= 2.5)
+KEYS = ("A_max", "v_max", "shape_ratio")
+
+
+def check_depth(h) -> None:
+    """h a finite number in [H_MIN, H_MAX] (one line, exit 2 at the command line)."""
+    if not isinstance(h, (int, float)) or isinstance(h, bool) or not math.isfinite(h):
+        raise ValueError(f"h must be a finite number, got {h!r}")
+    if not H_MIN <= h <= H_MAX:
+        raise ValueError(f"h = {h:g} is outside the validated depths [{H_MIN:g}, {H_MAX:.3g}] "
+                         "(the closed form is an h -> oo statement; the deep propagator's range)")
+
+
+def deep_peaks(p: float, depths) -> list[dict]:
+    """The deep propagator's leading peaks at ``depths`` (one group; a depth whose transform
+    fails in the group is read alone, on its own Bromwich line)."""
+    depths = sorted(int(h) for h in depths)
+    prop = Propagator.of(p, v_i=1.0, h0=None, h_max=float(depths[-1]))
+    group, out = prop.group(depths), []
+    for i, h in enumerate(depths):
+        try:
+            pk = leading_peaks(group.pulse(i))
+        except TransformFailure:
+            pk = leading_peaks(prop.pulse(h))
+        out.append({"h": float(h), "A_max": pk.A_max, "v_max": pk.v_max,
+                    "s_u_max": pk.s_u_max, "s_v_max": pk.s_v_max,
+                    "shape_ratio": pk.A_max / (pk.v_max * (pk.s_u_max - pk.s_v_max)),
+                    "err_A": pk.err_A, "err_v": pk.err_v})
+    return out
+
+
+def _rel(closed: dict, deep: dict) -> dict:
+    return {k: closed[k] / deep[k] - 1.0 for k in KEYS}
+
+
+def compare(p: float, h: float = H_DEFAULT, v_i: float = 1.0, closed: ClosedPulse | None = None,
+            deep: dict | None = None) -> dict:
+    """The issue's document: closed form (exponents, prefactors, shape ratio, its finite-depth
+    peaks at h) beside the deep propagator at h, relative differences and the stated bound."""
+    check_p(p)
+    check_input(p, v_i)
+    check_depth(h)
+    cp = closed or ClosedPulse.of(p)
+    at_h = cp.peaks(h, v_i)
+    deep = deep or deep_peaks(p, [h])[0]
+    deep_scaled = {k: deep[k] * (v_i if k in ("A_max", "v_max") else 1.0) for k in deep}
+    rel = _rel(at_h, deep_scaled)
+    bound = BOUND * at_h["epsilon"]
+    doc = {"p": p, "v_i": v_i, "X_A": cp.X_A, "X_v": cp.X_v, "C_A": cp.C_A, "C_v": cp.C_v,
+           "shape_ratio": cp.shape_ratio, "applies": cp.applies,
+           "closed_form": {"h": h, **{k: at_h[k] for k in ("A_max", "v_max", "s_u_max",
+                                                         "s_v_max", "epsilon")},
+                           "D_h": cp.dispersion(h), "beta": cp.beta, "C": cp.C,
+                           "x_u": cp.x_u, "x_v": cp.x_v},
+           "deep": {k: deep_scaled[k] for k in ("h", "A_max", "v_max", "shape_ratio",
+                                                "s_u_max", "s_v_max")},
+           "rel_diff": rel, "bound": bound,
+           "within_bound": all(abs(x) <= bound for x in rel.values()),
+           "within_target": all(abs(x) <= TARGET for x in rel.values())}
+    if cp.applies:
+        doc["power_law"] = cp.power_law(h, v_i)
+    return doc
+
+
+def trend(p: float, depths=TREND) -> dict:
+    """rel_diff at several depths, kappa = rel/eps_h, the fitted power q of |rel| ~ eps^q
+    (two deepest depths), and the depth where kappa eps_h = TARGET (deepest kappa)."""
+    cp = ClosedPulse.of(p)
+    rows = []
+    for deep in deep_peaks(p, depths):
+        at_h = cp.peaks(deep["h"])
+        rows.append({"h": deep["h"], "epsilon": at_h["epsilon"], "rel_diff": _rel(at_h, deep)})
+    out = {"p": p, "rows": rows, "kappa": {}, "q": {}, "h_target": {}}
+    for k in KEYS:
+        kap = [r["rel_diff"][k] / r["epsilon"] for r in rows]
+        out["kappa"][k] = kap[-1]
+        a, b = rows[-2], rows[-1]
+        if a["rel_diff"][k] * b["rel_diff"][k] > 0:
+            out["q"][k] = (math.log(abs(b["rel_diff"][k] / a["rel_diff"][k]))
+                           / math.log(b["epsilon"] / a["epsilon"]))
+        else:
+            out["q"][k] = None  # a sign change: no single power
+        out["h_target"][k] = target_depth(cp, abs(kap[-1]))
+    return out
+
+
+def target_depth(cp: ClosedPulse, kappa: float) -> float | None:
+    """The depth where kappa eps_h = TARGET: eps = (c_1^3 D_h)^(-2/3) and 24 c_1^3 D_h =
+    h^g/g + zeta(1 - g) (theory's large-h D_h); None where eps does not fall (p >= 3)."""
+    if not cp.applies:
+        return None
+    eps = TARGET / kappa
+    if eps >= 1:
+        return H_MIN
+    hg = cp.g * (24 * eps ** -1.5 - float(mp.zeta(1 - cp.g)))
+    return hg ** (1 / cp.g)
+
+
+def bessel_check(h: float) -> dict:
+    """p = 1: v_max of the exact Bessel solution v = v_i nu J_nu(tau)/(tau/2) at grain h against
+    the closed form's (the Airy limit), relative difference and eps_h."""
+    cp = ClosedPulse.of(1.0)
+    nu = 2 * int(h) - 1
+    with mp.workdps(40):
+        def v(tau):
+            return float(nu * besselj_uniform(nu, tau) / (tau / 2))
+
+        # the peak lies at tau = nu + 0.81 nu^(1/3) (Ai' zero 1.019 / 2^(1/3)): golden section
+        # on the values (float: the maximum's value to ~1e-15 once the bracket is ~1e-7 wide)
+        lo = mp.mpf(nu) + 0.3 * mp.mpf(nu) ** (mp.mpf(1) / 3)
+        hi = mp.mpf(nu) + 1.3 * mp.mpf(nu) ** (mp.mpf(1) / 3)
+        ratio = (mp.sqrt(5) - 1) / 2
+        while hi - lo > 1e-9 * mp.mpf(nu) ** (mp.mpf(1) / 3):
+            a, b = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+            if v(a) > v(b):
+                hi = b
+            else:
+                lo = a
+        exact = v((lo + hi) / 2)
+    closed = cp.peaks(h)["v_max"]
+    return {"h": h, "v_max_exact": exact, "v_max_closed": closed,
+            "rel_diff": closed / exact - 1.0, "epsilon": cp.epsilon(h)}
