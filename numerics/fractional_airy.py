@@ -27,7 +27,8 @@ def _terms():
     from theory.pulse_shape import MU, J, X, derivation
 
     d = derivation()
-    return to_numbers(d.term, (MU, J, X), modules="mpmath"), float(d.pole_term)
+    return (to_numbers(d.term, (MU, J, X), modules="mpmath"),
+            to_numbers(d.pole_term, (), modules="mpmath"))
 
 
 def _check(mu, x) -> None:
@@ -47,7 +48,7 @@ def airy_mu(mu: float, x: float, dps: int = WORK_DPS) -> mp.mpf:
         total, small = mp.mpf(0), 0
         for j in range(MAX_TERMS):
             if j == 0 and abs(mu + 1) < mp.mpf(10) ** (-dps):
-                t = mp.mpf(pole)  # Gamma's pole at mu = -1 (theory: the limit, 1/3)
+                t = pole()  # Gamma's pole at mu = -1 (theory: the limit, 1/3)
             else:
                 t = term(mu, j, x)
             total += t

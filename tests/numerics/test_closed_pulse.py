@@ -1,0 +1,66 @@
+"""numerics/closed_pulse.py: the closed form's numbers at p = 1 (Airy), D_h, p >= 3."""
+
+import math
+
+import mpmath as mp
+import numpy as np
+import pytest
+
+from numerics.closed_pulse import ClosedPulse
+from numerics.propagator import Propagator
+
+AI_MAX = 0.53565665601569996  # Ai(a'_1), DLMF Table 9.9.1 (17 digits)
+
+
+@pytest.fixture(scope="module")
+def p1():
+    return ClosedPulse.of(1.0)
+
+
+def test_p1_is_the_airy_limit(p1):
+    """v = 2 v_i h^(-1/3) Ai(x) and u = (v_i/c) int_x^oo Ai: the Bessel solution's Airy limit
+    (J_nu(nu + z nu^(1/3)) ~ (2/nu)^(1/3) Ai(-2^(1/3) z), DLMF 10.19.8)."""
+    c1 = math.sqrt(p1.eta / p1.m)
+    assert p1.X_A == 0 and abs(p1.X_v + 1 / 3) < 1e-15
+    assert abs(p1.C_v / (2 * AI_MAX) - 1) < 1e-14
+    step = float(mp.quad(mp.airyai, [p1.x_u, 0, mp.inf])) / c1
+    assert abs(p1.C_A / step - 1) < 1e-12
+
+
+def test_dispersion_is_the_propagators_sum():
+    for p in (1.25, 2.0, 4.0):
+        cp, prop = ClosedPulse.of(p), Propagator.of(p, h0=5000)
+        for h in (2, 37, 4000):
+            assert abs(cp.dispersion(h) / prop.dispersion(h) - 1) < 1e-12  # both exact sums
+
+
+def test_shape_ratio_is_the_peaks(p1):
+    pk = p1.peaks(1e9)
+    ratio = pk["A_max"] / (pk["v_max"] * (pk["s_u_max"] - pk["s_v_max"]))
+    assert abs(ratio / p1.shape_ratio - 1) < 1e-13
+
+
+def test_power_law_is_the_finite_depth_form_deep_down():
+    cp = ClosedPulse.of(1.5)
+    for h in (1e8, 1e12):
+        law, finite = cp.power_law(h), cp.peaks(h)
+        # the two differ by the first grains' constant zeta(s) in D_h: relative O(h^-g)
+        tol = 3 * abs(float(mp.zeta(1 - cp.g))) * cp.g * h ** -cp.g
+        assert abs(law["A_max"] / finite["A_max"] - 1) < tol
+        assert abs(law["A_max"] / finite["A_max"] - 1) > tol / 100  # and do differ
+
+
+def test_beyond_p3_no_prefactor():
+    cp = ClosedPulse.of(4.0)
+    assert not cp.applies and cp.C_A is None and cp.C_v is None
+    assert cp.X_A == cp.X_v == pytest.approx(-(1 - 1 / 4) / 4, abs=1e-15)
+    eps = [cp.epsilon(h) for h in (1e6, 1e12)]
+    assert eps[1] > 1 and np.isclose(eps[0], eps[1], rtol=0.2)  # does not fall with h
+    with pytest.raises(ValueError):
+        cp.power_law(1e8)
+
+
+@pytest.mark.parametrize("p", [0.5, float("nan"), True])
+def test_bad_p(p):
+    with pytest.raises(ValueError):
+        ClosedPulse.of(p)
