@@ -88,10 +88,9 @@ class ClosedPulse:
         """The finite-depth form at depth h: A_max, v_max, their times from the front and the
         shape ratio, D_h exact."""
         f, args = _forms(), self._args(h, self.dispersion(h))
-        scale = (3 * self.dispersion(h)) ** (1 / 3)
         return {"h": h, "A_max": v_i * float(f["A_max"](*args)),
                 "v_max": v_i * float(f["v_max"](*args)),
-                "s_u_max": -scale * self.x_u, "s_v_max": -scale * self.x_v,
+                "s_u_max": float(f["s_u"](*args)), "s_v_max": float(f["s_v"](*args)),
                 "shape_ratio": self.shape_ratio, "epsilon": self.epsilon(h)}
 
     def power_law(self, h: float, v_i: float = 1.0) -> dict:
@@ -101,15 +100,17 @@ class ClosedPulse:
         return {"A_max": v_i * self.C_A * h**self.X_A, "v_max": v_i * self.C_v * h**self.X_v}
 
     def shape(self, x, k: int = 0) -> list[float]:
-        """A_{beta+k}(x) at the Airy variable x = -s/(3 D_h)^(1/3): u (k = 0) and v (k = 1) in
+        """A_{beta+k}(x) at the Airy variable x = -(s - offset)/(3 D_h)^(1/3), s from the
+        lattice's front (``scales``): u (k = 0) and v (k = 1) in
         units of their closed-form scales (figure: the collapse of the deep pulses)."""
         return [float(airy_mu(self.beta + k, float(xi))) for xi in x]
 
     def scales(self, h: float) -> dict:
-        """The width (3 D_h)^(1/3) and the heights that make u, v into A_beta, A_{beta+1}."""
+        """The width (3 D_h)^(1/3), the front offset and the heights that make u, v into
+        A_beta, A_{beta+1}."""
         D = self.dispersion(h)
         f, args = _forms(), self._args(h, D)
-        return {"width": (3 * D) ** (1 / 3),
+        return {"width": (3 * D) ** (1 / 3), "offset": float(f["front_offset"](*args)),
                 "u": float(f["A_max"](*args)) / self.A_u, "v": float(f["v_max"](*args)) / self.A_v}
 
     def to_dict(self) -> dict:

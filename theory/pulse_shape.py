@@ -124,6 +124,18 @@ def dispersion_sum() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return exact, large, s
 
 
+def front_times() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """``(tau(h), tau_h, offset)``: the continuum front time of the mode's phase, lambda zeta
+    h^gamma = zeta tau(h), tau(h) = sqrt(m/K) h^gamma/gamma; the lattice's, tau_h = sum_{j<h}
+    1/c_j = sqrt(m/K) (zeta(a/2) - zeta(a/2, h)) (DLMF 25.11.1); and tau(h) - tau_h ->
+    -sqrt(m/K) zeta(a/2) as h -> oo (DLMF 25.11.43): the first grains' constant delay, by
+    which the closed form's times move into the frame of the lattice's front."""
+    a, gam = exponent_a(), 1 - exponent_a() / 2
+    pre = sp.sqrt(M.m / K)
+    return (pre * M.h**gam / gam, pre * (sp.zeta(a / 2) - sp.zeta(a / 2, M.h)),
+            -pre * sp.zeta(a / 2))
+
+
 def airy_series_term() -> sp.Expr:
     """The j-th Maclaurin term of A_mu(x) (module doc), integrated on the ray k = r e^(i pi/6)
     where e^(i k^3/3) = e^(-r^3/3): (-i k)^mu = e^(-i pi mu/3) r^mu and e^(i k x) expanded."""
@@ -195,6 +207,12 @@ def derivation() -> Derivation:
                       "its large-h form: growth h^g/g and the first grains' constant zeta(s) "
                       "(DLMF 25.11.43)", key="dispersion large h")
     d.s, d.g = s, sp.factor(1 - s)
+    _, tau_lattice, offset = front_times()
+    d.tau_h = d.add("integrate", ["eq3"], tau_lattice, "the lattice's front time tau_h = "
+                    "sum_{j<h} 1/c_j (DLMF 25.11.1)", key="front time")
+    d.front_offset = d.add("asymptotic expansion", ["eq3", "eq11"], offset,
+                           "tau(h) - tau_h as h -> oo: the continuum front time lambda h^gamma "
+                           "less the lattice's (DLMF 25.11.43)", key="front offset")
     d.term = d.add("integrate", ["eq7"], airy_series_term(),
                    "the Maclaurin term of A_mu on the ray k = r e^(i pi/6)", key="airy series")
     d.pole_term = d.add("limit", ["eq7"], sp.limit(d.term.subs(J, 0), MU, -1),
@@ -216,6 +234,9 @@ def _peaks(d: Derivation) -> None:
     d.v_max = d.add("substitute", ["eq10"],
                     amp * d.C * (3 * D) ** (-(b + 2) / 3) * AIRY(b + 1, X_V),
                     "v_max: v at the last zero x_v of A_{beta+2}", key="v_max")
+    d.s_u = d.add("substitute", ["eq3"], -(3 * D) ** sp.Rational(1, 3) * X_U + d.front_offset,
+                  "t_u_max - tau_h: the first maximum of u after the lattice's front", key="s_u")
+    d.s_v = -(3 * D) ** sp.Rational(1, 3) * X_V + d.front_offset
     d.delay = (3 * D) ** sp.Rational(1, 3) * (X_V - X_U)  # t_u_max - t_v_max
     d.shape_ratio = d.add("substitute", ["eq10"],
                           sp.simplify(d.A_max / (d.v_max * d.delay)),
@@ -258,7 +279,7 @@ def numeric_forms() -> dict[str, sp.Expr]:
     d = derivation()
     at_zero = {X_U: AIRY_VALUES[0], X_V: AIRY_VALUES[1]}  # A(beta, x_u), A(beta + 1, x_v)
     names = ("beta", "C", "X_A", "X_v", "C_A", "C_v", "A_max", "v_max", "shape_ratio",
-             "D_exact", "epsilon", "g", "amplitude_exponent")
+             "D_exact", "epsilon", "g", "amplitude_exponent", "s_u", "s_v", "front_offset")
     out = {k: sp.sympify(getattr(d, k)).replace(AIRY, lambda mu, x: at_zero[x]).subs(K, d.K)
            for k in names}
     out["delay"] = d.delay
@@ -272,5 +293,6 @@ def formulas() -> dict[str, str]:
 
     d = derivation()
     names = ("C", "beta", "phase", "D_exact", "D_large", "term", "u", "v", "A_max", "v_max",
-             "shape_ratio", "X_A", "X_v", "C_A", "C_v", "epsilon")
+             "shape_ratio", "X_A", "X_v", "C_A", "C_v", "epsilon", "tau_h", "front_offset",
+             "s_u")
     return {k: to_latex(getattr(d, k)) for k in names}

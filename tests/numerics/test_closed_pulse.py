@@ -64,3 +64,10 @@ def test_beyond_p3_no_prefactor():
 def test_bad_p(p):
     with pytest.raises(ValueError):
         ClosedPulse.of(p)
+
+
+def test_p1_front_offset_is_half_a_grain(p1):
+    """p = 1: tau(h) - tau_h = -zeta(0)/c = 1/(2c) (the continuum front leaves from h = 0, the
+    lattice's from grain 1 half a grain later)."""
+    sc = p1.scales(1e6)
+    assert abs(sc["offset"] * math.sqrt(p1.eta / p1.m) - 0.5) < 1e-15

@@ -83,6 +83,9 @@ def compare(p: float, h: float = H_DEFAULT, v_i: float = 1.0, closed: ClosedPuls
            "deep": {k: deep_scaled[k] for k in ("h", "A_max", "v_max", "shape_ratio",
                                                 "s_u_max", "s_v_max")},
            "rel_diff": rel, "bound": bound,
+           # arrival times from the lattice's front, their difference in units of the width
+           "arrival_diff": {k: (deep_scaled[k] - at_h[k]) / (3 * cp.dispersion(h)) ** (1 / 3)
+                            for k in ("s_u_max", "s_v_max")},
            "within_bound": all(abs(x) <= bound for x in rel.values()),
            "within_target": all(abs(x) <= TARGET for x in rel.values())}
     if cp.applies:

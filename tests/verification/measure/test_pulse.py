@@ -19,6 +19,8 @@ def test_document_keys_and_bound_at_p15():
     assert set(doc["deep"]) >= {"h", "A_max", "v_max", "shape_ratio"}
     assert set(doc["rel_diff"]) == {"A_max", "v_max", "shape_ratio"}
     assert doc["within_bound"]
+    # the arrival times with the first grains' delay: within eps_h of the width
+    assert all(abs(d) < doc["bound"] for d in doc["arrival_diff"].values())
     # the difference is the correction the derivation names, not noise: above 1e-3 of eps_h
     assert all(abs(r) > 1e-3 * doc["bound"] for r in doc["rel_diff"].values())
 
