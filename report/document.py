@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from report import depth as D
 from report import figures as F
+from report import pulse as P
 from report import synthesis as S
 from report.build import BuildResult, build_pdf, how_to_build, tex_available
 from report.claims import QUIET, VERDICT_COLORS, claim_rows, finding_groups, holding_derivations
@@ -138,7 +139,8 @@ def _csv_tables(bundle, folder: pathlib.Path, exps) -> list[str]:
     times = F.write_csv(folder, "stage_times", ["stage", "seconds", "cached"],
                         [[k, v[0], v[1]] for k, v in bundle.timings.items()])
     depth = D.write_tables(bundle, folder) if getattr(bundle, "depth", None) else []
-    return [verdicts, exponents, systematic, counts, orders, digits, times, *depth]
+    return [verdicts, exponents, systematic, counts, orders, digits, times, *depth,
+            *P.write_tables(bundle, folder)]
 
 
 def _work_precision_parts(doc: dict) -> list[dict]:
@@ -279,6 +281,8 @@ def _figures(bundle, folder: pathlib.Path, cache: pathlib.Path | None, tick) -> 
     }  # each function writes figures/<F.STEMS[fn]>.pdf
     if getattr(bundle, "depth", None):
         jobs["depth"] = (D.running_exponents, (bundle.depth,))
+    if getattr(bundle, "pulse", None):
+        jobs["pulse"] = (P.collapse, (bundle.pulse,))
     out, parts = {}, []
     # drawing costs seconds per figure: one process per core, the work-precision diagrams
     # (several seconds each) first and one per job
@@ -334,6 +338,9 @@ def context(bundle, title: str, figs: dict, wp: list, wp_note: str, extra_times:
         "derivations": holding_derivations(claims),
         "holding": [c for c in claims if not c["detailed"]],
         "depth": getattr(bundle, "depth", None),
+        "pulse": getattr(bundle, "pulse", None),
+        "pulse_rows": P.table_rows(bundle.pulse) if getattr(bundle, "pulse", None) else [],
+        "pulse_steps": _steps((getattr(bundle, "pulse", None) or {}).get("derivation")),
         "depth_rows": depth_rows,
         "depth_changes": D.change_rows(bundle) if getattr(bundle, "depth", None) else [],
         "depth_found": D.synthesis(bundle) if getattr(bundle, "depth", None) else None,

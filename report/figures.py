@@ -34,7 +34,8 @@ DPI = 150
 STEMS = {"snapshots": "fig1_snapshots", "leading_peaks": "fig2_leading_peaks",
          "exponents_vs_p": "fig3_exponents", "regime_map": "regime_map",
          "spectrum_convergence": "spectrum_convergence", "hankel_accuracy": "hankel_accuracy",
-         "running_exponents": "depth_running_exponents"}  # the last: report/depth.py
+         "running_exponents": "depth_running_exponents",  # report/depth.py
+         "collapse": "depth_pulse_collapse"}  # report/pulse.py
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7,
                      "figure.dpi": DPI,
                      "axes.formatter.use_mathtext": False, "savefig.bbox": None})

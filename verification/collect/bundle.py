@@ -24,6 +24,9 @@ from store.cache import Cache, json_safe
 from theory.request import NumericRequest, asymptotic_request
 from theory.simulation import IMPULSE_SCAN
 from verification.collect.provenance import provenance
+from verification.collect.pulse_data import FULL as PULSE_FULL
+from verification.collect.pulse_data import QUICK as PULSE_QUICK
+from verification.collect.pulse_data import pulse_job
 from verification.collect.report_jobs import (
     THEORY_CURVE_POINTS,
     definitions,
@@ -86,6 +89,7 @@ class Bundle:
     regime_beyond: dict = field(default_factory=dict)
     definitions: dict = field(default_factory=dict)  # the observables' and errors' numbers
     depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
+    pulse: dict | None = None  # the leading pulse in closed form (verification/collect/pulse_data)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -202,6 +206,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
             "hankel": (hankel_job, (hp, hx), dict(p=hp, x=hx)),
             # keyed by the LAMMPS found: installing LAMMPS later is not hidden by the cache
             "lammps": (lammps_job, (), dict(lmp=engine_key())),
+            "pulse": (pulse_job, tuple((PULSE_QUICK if quick else PULSE_FULL).values()),
+                      PULSE_QUICK if quick else PULSE_FULL),
         }
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}
@@ -241,4 +247,4 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                   definitions=definitions(), figure12=done["figure12"],
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings) | {"lammps": done["lammps"]},
-                  timings=stages.timings, depth=depth)
+                  timings=stages.timings, depth=depth, pulse=done["pulse"])
