@@ -190,7 +190,7 @@ def derivation() -> Derivation:
     d.phase = d.add("constant phase", ["eq7"], sp.expand(chi + sp.pi / 2),
                     "the phase: sin(omega s - chi) = cos(omega s - chi - pi/2)", key="phase")
     flux = flux_constant(values) / (V_I * M.zeta**d.beta)
-    ok, how = vanishes(simplify_positive(flux - d.C))
+    ok, how = vanishes(flux - d.C)
     d.add("compare", ["eq7"], sp.Eq(d.C, flux), f"the same C from the top's force balance "
           f"and the outgoing Hankel wave: {'equal' if ok else 'DIFFERENT'} ({how})",
           key="flux check")
