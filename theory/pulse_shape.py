@@ -267,6 +267,14 @@ def _peaks(d: Derivation) -> None:
                       "lattice's first correction to the top's spectrum is relative O(omega^2/"
                       "c_1^2) (k = omega/c + omega^3/(24 c^3)); its coefficient is measured, "
                       "not derived; at p >= 3 it does not fall with h", key="correction")
+    d.D_infinity = d.add("limit", ["eq3"], d.D_large.subs(M.h ** (1 - d.s), 0),
+                         "p > 3 (s = 3a/2 > 1): D_h -> (m/K)^(3/2) zeta(s)/24, a constant the "
+                         "first grains fix; the pulse stops spreading", key="D beyond p = 3")
+    d.epsilon_infinity = d.add(
+        "limit", ["eq3"], simplify_positive(d.epsilon.subs(D, d.D_infinity)),
+        "so eps_h -> (24/zeta(s))^(2/3), > 1 from p = 3.28 on: the low-frequency closed form "
+        "has no small parameter; the prefactor is the first grains' exact discrete spectrum "
+        "(the deep propagator's recursion to h0, the outgoing wave below)", key="eps beyond p = 3")
 
 
 AIRY_VALUES = sp.symbols("A_u A_v", real=True)  # A_beta(x_u), A_{beta+1}(x_v) as numbers

@@ -29,6 +29,10 @@ def compute(args) -> dict:
     pulse.check_depth(h)
     doc = pulse.compare(args.p, h, args.vi)
     doc["formulas"] = formulas()
+    doc["units"] = ("program units of the scene (m = g = 1, b = 5657); C_A, C_v per unit "
+                    "impulse, A_max and v_max at v_i, linear limit")
+    if args.p == 1:  # the check: the Airy limit of the exact Bessel solution
+        doc["bessel_check"] = pulse.bessel_check(h)
     if args.trend:
         doc["trend"] = pulse.trend(args.p)
     return doc
@@ -54,6 +58,10 @@ def run(args) -> int:
     emit_table(f"finite-depth closed form against the deep propagator at h = {cf['h']:.3g} "
                f"(v_i = {doc['v_i']:g}, bound eps_h = {doc['bound']:.3g})",
                ["observable", "closed form", "deep", "relative difference"], rows)
+    if "bessel_check" in doc:
+        b = doc["bessel_check"]
+        print(f"p = 1: v_max against the exact Bessel solution at h = {b['h']:.3g}: "
+              f"{b['rel_diff']:+.3e} (eps_h {b['epsilon']:.3e})")
     for row in doc.get("trend", {}).get("rows", []):
         print(f"h = {row['h']:.0e}: eps_h {row['epsilon']:.3e}, rel "
               + ", ".join(f"{k} {v:+.3e}" for k, v in row["rel_diff"].items()))

@@ -17,6 +17,13 @@ def test_pulse_json_contract(capsys):
     assert doc["deep"]["h"] == 1e8 and doc["X_A"] == pytest.approx(-0.1, abs=1e-15)
 
 
+def test_p1_carries_the_bessel_check(capsys):
+    assert main(["pulse", "--p", "1", "--h", "1e6", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    check = doc["bessel_check"]
+    assert 0 < check["rel_diff"] < check["epsilon"] and check["h"] == 1e6
+
+
 def test_beyond_p3_the_prefactors_are_null(capsys):
     assert main(["pulse", "--p", "4", "--h", "1e6", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)

@@ -56,6 +56,8 @@ def test_beyond_p3_no_prefactor():
     assert cp.X_A == cp.X_v == pytest.approx(-(1 - 1 / 4) / 4, abs=1e-15)
     eps = [cp.epsilon(h) for h in (1e6, 1e12)]
     assert eps[1] > 1 and np.isclose(eps[0], eps[1], rtol=0.2)  # does not fall with h
+    # towards the derivation's limit (24/zeta(9/8))^(2/3): D_h's remainder ~ h^-1/8, 2% at 1e12
+    assert eps[1] == pytest.approx(float((24 / mp.zeta(9 / 8)) ** (2 / 3)), rel=0.05)
     with pytest.raises(ValueError):
         cp.power_law(1e8)
 

@@ -1,6 +1,7 @@
 """theory/pulse_shape.py: the closed form's derivation, its checks, and its exponents against
 theory/leading_pulse.py's."""
 
+import pytest
 import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
@@ -68,3 +69,11 @@ def test_numeric_forms_have_only_the_bridge_arguments():
 def test_formulas_are_latex():
     f = P.formulas()
     assert r"\zeta" in f["D_exact"] and "A" in f["u"]
+
+
+def test_beyond_p3_eps_has_a_finite_limit():
+    """p > 3: eps_h -> (24/zeta(s))^(2/3), which passes 1 near p = 3.28 (mpmath root)."""
+    e = P.derivation().epsilon_infinity
+    assert float(e.subs(M.p, sp.Rational(3281, 1000))) > 1 > float(e.subs(M.p, sp.Rational(
+        3280, 1000)))
+    assert float(e.subs(M.p, 6)) == pytest.approx(3.0103, rel=1e-4)  # (24/zeta(5/4))^(2/3)
