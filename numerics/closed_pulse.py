@@ -93,6 +93,14 @@ class ClosedPulse:
                 "s_u_max": float(f["s_u"](*args)), "s_v_max": float(f["s_v"](*args)),
                 "shape_ratio": self.shape_ratio, "epsilon": self.epsilon(h)}
 
+    def quintic(self, h: float) -> dict:
+        """The first-order relative change of A_max and v_max by the quintic dispersion
+        (theory's ``quintic correction`` step): the true peaks ~ closed form x (1 + this)."""
+        size = float(_forms()["quintic_size"](*self._args(h, self.dispersion(h))))
+        b = self.beta
+        return {"A_max": -size * float(airy_mu(b + 5, self.x_u)) / self.A_u,
+                "v_max": -size * float(airy_mu(b + 6, self.x_v)) / self.A_v}
+
     def power_law(self, h: float, v_i: float = 1.0) -> dict:
         """``C_A v_i h^X_A`` and ``C_v v_i h^X_v`` (p < 3)."""
         if not self.applies:

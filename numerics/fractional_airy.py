@@ -32,8 +32,9 @@ def _terms():
 
 
 def _check(mu, x) -> None:
-    if not -1 <= mu <= 3:
-        raise ValueError(f"mu must be in [-1, 3] (the pulse's u, v, a), got {mu!r}")
+    if not -1 <= mu <= 7:
+        raise ValueError(f"mu must be in [-1, 7] (the pulse and its quintic correction), "
+                         f"got {mu!r}")
     if not abs(x) <= X_MAX:
         raise ValueError(f"|x| must be <= {X_MAX:g}, got {x!r}")
 

@@ -45,6 +45,7 @@ S = sp.Symbol("s", real=True)  # time from the front
 J = sp.Symbol("j", integer=True, nonnegative=True)
 R = sp.Symbol("r", positive=True)
 D = sp.Symbol("D_h", positive=True)
+E_SYM = sp.Symbol("E_h", positive=True)  # the quintic dispersion sum
 X_U, X_V = sp.symbols("x_u x_v", real=True)  # first zeros of A_{beta+1}, A_{beta+2}
 AIRY = sp.Function("A")  # A(mu, x): the fractional derivative of Ai (module doc)
 
@@ -134,6 +135,19 @@ def front_times() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     pre = sp.sqrt(M.m / K)
     return (pre * M.h**gam / gam, pre * (sp.zeta(a / 2) - sp.zeta(a / 2, M.h)),
             -pre * sp.zeta(a / 2))
+
+
+def quintic_sum() -> tuple[sp.Expr, sp.Expr]:
+    """``(E_h, coefficient)``: the next lattice term, k = omega/c + omega^3/(24 c^3) + q omega^5
+    /c^5 (the series of 2 asin(omega/(2c))), summed over the contacts: E_h = q sum_{j<h}
+    c_j^-5 = q (m/K)^(5/2) (zeta(5a/2) - zeta(5a/2, h)) (psi(h) + gamma_E at p = 5/3)."""
+    w, c = sp.symbols("omega c", positive=True)
+    q = sp.series(2 * sp.asin(w / (2 * c)), w, 0, 6).removeO().coeff(w, 5) * c**5
+    s5 = sp.Rational(5, 2) * exponent_a()
+    pre = q * (M.m / K) ** sp.Rational(5, 2)
+    exact = pre * sp.Piecewise((sp.digamma(M.h) + sp.EulerGamma, sp.Eq(M.p, sp.Rational(5, 3))),
+                               (sp.zeta(s5) - sp.zeta(s5, M.h), True))
+    return exact, q
 
 
 def airy_series_term() -> sp.Expr:
@@ -267,6 +281,16 @@ def _peaks(d: Derivation) -> None:
                       "lattice's first correction to the top's spectrum is relative O(omega^2/"
                       "c_1^2) (k = omega/c + omega^3/(24 c^3)); its coefficient is measured, "
                       "not derived; at p >= 3 it does not fall with h", key="correction")
+    E_h, q = quintic_sum()
+    d.E_exact = d.add("integrate", ["eq3"], E_h, f"the quintic term of k(omega), {q} omega^5/"
+                      "c^5, summed over the contacts (DLMF 25.11.1)", key="quintic dispersion")
+    d.quintic_size = E_SYM * (3 * D) ** sp.Rational(-5, 3)
+    d.quintic_v = d.add("expand to first order", ["eq3"],
+                        -d.quintic_size * AIRY(d.beta + 6, X_V) / AIRY(d.beta + 1, X_V),
+                        "its first-order change of v_max: e^(i omega^5 E) ~ 1 - E (-i omega)^5; "
+                        "relative E (3D)^(-5/3) ~ h^(-2/3) for p < 5/3, faster beyond: the "
+                        "whole leading correction at p = 1 (whose top is exact: U_1 = (v_i/c) "
+                        "(i/omega) e^(ik/2)), a part of it for p > 1", key="quintic correction")
     d.D_infinity = d.add("limit", ["eq3"], d.D_large.subs(M.h ** (1 - d.s), 0),
                          "p > 3 (s = 3a/2 > 1): D_h -> (m/K)^(3/2) zeta(s)/24, a constant the "
                          "first grains fix; the pulse stops spreading", key="D beyond p = 3")
@@ -290,6 +314,7 @@ def numeric_forms() -> dict[str, sp.Expr]:
              "D_exact", "epsilon", "g", "amplitude_exponent", "s_u", "s_v", "front_offset")
     out = {k: sp.sympify(getattr(d, k)).replace(AIRY, lambda mu, x: at_zero[x]).subs(K, d.K)
            for k in names}
+    out["quintic_size"] = d.quintic_size.subs(E_SYM, d.E_exact).subs(K, d.K)
     out["delay"] = d.delay
     out["c_1"] = sp.sqrt(d.K / M.m)
     return out

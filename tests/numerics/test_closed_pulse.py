@@ -73,3 +73,12 @@ def test_p1_front_offset_is_half_a_grain(p1):
     lattice's from grain 1 half a grain later)."""
     sc = p1.scales(1e6)
     assert abs(sc["offset"] * math.sqrt(p1.eta / p1.m) - 0.5) < 1e-15
+
+
+def test_quintic_correction_at_p1_is_the_airy_identity(p1):
+    """At x_v = a'_1, A_5/A_0 = -Ai^(5)/Ai = -4 x_v (Ai'' = x Ai, Ai'(a'_1) = 0), and with
+    E_h = (3/640) (h - 1)/c^5, 3 D_h = (h - 1)/(8 c^3): E_h (3 D_h)^(-5/3) = (3/20)
+    (h - 1)^(-2/3)."""
+    h = 1e9
+    expected = -(3 / 20) * (h - 1) ** (-2 / 3) * (-4 * p1.x_v)
+    assert p1.quintic(h)["v_max"] == pytest.approx(expected, rel=1e-12)

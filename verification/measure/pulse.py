@@ -1,7 +1,9 @@
 """The leading pulse in closed form (theory/pulse_shape.py, numerics/closed_pulse.py) held
 against the deep propagator (numerics/propagator.py) and, at p = 1, against the exact Bessel
 solution of the uniform chain (numerics/linear.py's v_n = v_i nu J_nu(tau)/(tau/2), nu =
-2h - 1, tau = 2 omega0 t, by DLMF 10.20.4 in numerics/bessel_uniform.py).
+2h - 1, tau = 2 omega0 t, by DLMF 10.20.4 in numerics/bessel_uniform.py).  The quintic
+dispersion's first-order change (theory's ``quintic correction``) is given beside: at p = 1 it
+is the whole leading correction.
 
 The closed form compared is its finite-depth form (D_h exact, the first grains' constant
 included); the power laws C_A v_i h^X_A, C_v v_i h^X_v are given beside it.  The derivation
@@ -83,6 +85,7 @@ def compare(p: float, h: float = H_DEFAULT, v_i: float = 1.0, closed: ClosedPuls
            "deep": {k: deep_scaled[k] for k in ("h", "A_max", "v_max", "shape_ratio",
                                                 "s_u_max", "s_v_max")},
            "rel_diff": rel, "bound": bound,
+           "quintic": cp.quintic(h),  # its derived part: true ~ closed x (1 + quintic)
            # arrival times from the lattice's front, their difference in units of the width
            "arrival_diff": {k: (deep_scaled[k] - at_h[k]) / (3 * cp.dispersion(h)) ** (1 / 3)
                             for k in ("s_u_max", "s_v_max")},
@@ -100,7 +103,8 @@ def trend(p: float, depths=TREND) -> dict:
     rows = []
     for deep in deep_peaks(p, depths):
         at_h = cp.peaks(deep["h"])
-        rows.append({"h": deep["h"], "epsilon": at_h["epsilon"], "rel_diff": _rel(at_h, deep)})
+        rows.append({"h": deep["h"], "epsilon": at_h["epsilon"], "rel_diff": _rel(at_h, deep),
+                     "quintic": cp.quintic(deep["h"])})
     out = {"p": p, "rows": rows, "kappa": {}, "q": {}, "h_target": {}}
     for k in KEYS:
         kap = [r["rel_diff"][k] / r["epsilon"] for r in rows]
@@ -149,5 +153,7 @@ def bessel_check(h: float) -> dict:
                 lo = a
         exact = v((lo + hi) / 2)
     closed = cp.peaks(h)["v_max"]
+    with_quintic = closed * (1.0 + cp.quintic(h)["v_max"])
     return {"h": h, "v_max_exact": exact, "v_max_closed": closed,
-            "rel_diff": closed / exact - 1.0, "epsilon": cp.epsilon(h)}
+            "rel_diff": closed / exact - 1.0, "epsilon": cp.epsilon(h),
+            "rel_diff_with_quintic": with_quintic / exact - 1.0}

@@ -38,6 +38,14 @@ def test_p1_against_the_exact_bessel_solution(h):
     assert 0 < check["rel_diff"] < check["epsilon"]
 
 
+@pytest.mark.parametrize("h", [1e6, 1e9])
+def test_p1_correction_is_the_quintic_dispersion(h):
+    """p = 1: the top is exact (a pure phase), so the derived quintic term is the whole
+    leading correction: with it the difference drops by more than 100 (seen: 380, 3700)."""
+    check = pulse.bessel_check(h)
+    assert abs(check["rel_diff_with_quintic"]) < abs(check["rel_diff"]) / 100
+
+
 def test_bessel_difference_falls_as_eps():
     """The form the derivation states (relative O(eps_h)): slope 1 in eps, two decades apart."""
     a, b = pulse.bessel_check(1e6), pulse.bessel_check(1e9)
