@@ -78,3 +78,13 @@ def test_random_p_within_the_stated_bound_and_form(p):
             assert abs(r) <= pulse.BOUND * row["epsilon"], (p, row["h"], k, r)
     for k in ("A_max", "v_max"):
         assert tr["q"][k] is not None and abs(tr["q"][k] - 1) < 0.1, (p, k, tr["q"][k])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("p", [1.0, 1.25, 1.5])
+def test_within_the_issues_1e3_at_1e12(p):
+    """The issue's 1e-3 at h = 1e12 where eps_h is small enough (seen: <= 3.9e-5); at p = 2
+    and 2.5 it is not met there (kappa eps_h = 3.3e-3, 3.5e-2: the trend test's form, and
+    ``trend``'s h_target says where it would be)."""
+    doc = pulse.compare(p, 1e12)
+    assert doc["within_target"], doc["rel_diff"]
