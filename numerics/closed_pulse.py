@@ -93,13 +93,41 @@ class ClosedPulse:
                 "s_u_max": float(f["s_u"](*args)), "s_v_max": float(f["s_v"](*args)),
                 "shape_ratio": self.shape_ratio, "epsilon": self.epsilon(h)}
 
+    def _terms(self, h: float) -> dict[int, float]:
+        """{k: c_k}: the first-order corrections of the spectrum as (-i omega)^k terms, u ~
+        A_beta(x) + sum_k c_k A_{beta+k}(x): k = 2 the first grains' (c_2 = sigma (3D)^(-2/3),
+        from 1 - sigma omega^2), k = 5 the quintic dispersion's (c_5 = -E (3D)^(-5/3))."""
+        f, args = _forms(), self._args(h, self.dispersion(h))
+        return {2: float(f["top_size"](*args)), 5: -float(f["quintic_size"](*args))}
+
+    def _shift(self, terms: dict, order: int, x: float) -> tuple[float, float]:
+        """(relative change of the peak of A_order at its extremum x, shift of x), first order:
+        the value by sum c_k A_{order+k}(x)/A_order(x), the position by the derivative's zero,
+        sum c_k A_{order+k+1}(x)/A_{order+2}(x) (A' = -A_{mu+1})."""
+        a = self.beta + order
+        value = sum(c * float(airy_mu(a + k, x)) for k, c in terms.items()) / float(airy_mu(a, x))
+        shift = sum(c * float(airy_mu(a + k + 1, x)) for k, c in terms.items()) / float(
+            airy_mu(a + 2, x))
+        return value, shift
+
     def quintic(self, h: float) -> dict:
         """The first-order relative change of A_max and v_max by the quintic dispersion
         (theory's ``quintic correction`` step): the true peaks ~ closed form x (1 + this)."""
-        size = float(_forms()["quintic_size"](*self._args(h, self.dispersion(h))))
-        b = self.beta
-        return {"A_max": -size * float(airy_mu(b + 5, self.x_u)) / self.A_u,
-                "v_max": -size * float(airy_mu(b + 6, self.x_v)) / self.A_v}
+        terms = {5: self._terms(h)[5]}
+        return {"A_max": self._shift(terms, 0, self.x_u)[0],
+                "v_max": self._shift(terms, 1, self.x_v)[0]}
+
+    def corrected(self, h: float, v_i: float = 1.0) -> dict:
+        """The finite-depth form with its derived first-order corrections (the first grains'
+        sigma omega^2 and the quintic dispersion): peaks, their times and the shape ratio."""
+        terms, base = self._terms(h), self.peaks(h, v_i)
+        width = (3 * self.dispersion(h)) ** (1 / 3)
+        du, xu = self._shift(terms, 0, self.x_u)
+        dv, xv = self._shift(terms, 1, self.x_v)
+        A, V = base["A_max"] * (1 + du), base["v_max"] * (1 + dv)
+        su, sv = base["s_u_max"] - width * xu, base["s_v_max"] - width * xv
+        return {"h": h, "A_max": A, "v_max": V, "s_u_max": su, "s_v_max": sv,
+                "shape_ratio": A / (V * (su - sv)), "terms": terms}
 
     def power_law(self, h: float, v_i: float = 1.0) -> dict:
         """``C_A v_i h^X_A`` and ``C_v v_i h^X_v`` (p < 3)."""

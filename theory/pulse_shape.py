@@ -46,6 +46,7 @@ J = sp.Symbol("j", integer=True, nonnegative=True)
 R = sp.Symbol("r", positive=True)
 D = sp.Symbol("D_h", positive=True)
 E_SYM = sp.Symbol("E_h", positive=True)  # the quintic dispersion sum
+SIGMA = sp.Symbol("sigma", real=True)  # the first grains' omega^2 correction of the spectrum
 X_U, X_V = sp.symbols("x_u x_v", real=True)  # first zeros of A_{beta+1}, A_{beta+2}
 AIRY = sp.Function("A")  # A(mu, x): the fractional derivative of Ai (module doc)
 
@@ -148,6 +149,15 @@ def quintic_sum() -> tuple[sp.Expr, sp.Expr]:
     exact = pre * sp.Piecewise((sp.digamma(M.h) + sp.EulerGamma, sp.Eq(M.p, sp.Rational(5, 3))),
                                (sp.zeta(s5) - sp.zeta(s5, M.h), True))
     return exact, q
+
+
+def top_correction() -> sp.Expr:
+    """sigma in W -> W (1 - sigma omega^2): with grain n at x = n - 1/2 (free end at x = 0) the
+    lattice's regular and flux-carrying solutions at omega -> 0 are the continuum's plus
+    constants; the flux-carrying one's flux 1 - m omega^2 sum_{j<=n} Q_j, Q_j = H_{j-1}^(a)/K,
+    against the continuum's 1 - m omega^2 int_0^n q renormalizes the impulse's amplitude by
+    1 - sigma omega^2; the sums by DLMF 25.11.43 leave sigma = -(m/K) zeta(a - 1) (a > 0)."""
+    return sp.Piecewise((0, sp.Eq(M.p, 1)), (-(M.m / K) * sp.zeta(exponent_a() - 1), True))
 
 
 def airy_series_term() -> sp.Expr:
@@ -291,6 +301,14 @@ def _peaks(d: Derivation) -> None:
                         "relative E (3D)^(-5/3) ~ h^(-2/3) for p < 5/3, faster beyond: the "
                         "whole leading correction at p = 1 (whose top is exact: U_1 = (v_i/c) "
                         "(i/omega) e^(ik/2)), a part of it for p > 1", key="quintic correction")
+    d.top_sigma = d.add("expand to first order", ["eq3", "eq7"], top_correction(),
+                        "the first grains' correction of the spectrum, W -> W (1 - sigma omega^2)"
+                        " (p > 1): the lattice's flux-carrying solution matched to the "
+                        "continuum's (grain n at x = n - 1/2), its flux constant by Hurwitz "
+                        "sums (DLMF 25.11.43); relative -sigma (3D)^(-2/3) A_{beta+2}/A_beta at "
+                        "the peak of u; p = 1: 0 (U_1 = (v_i/c)(i/omega) e^(ik/2) exactly; the "
+                        "limit p -> 1 is not uniform)", key="top correction")
+    d.top_size = SIGMA * (3 * D) ** sp.Rational(-2, 3)
     d.D_infinity = d.add("limit", ["eq3"], d.D_large.subs(M.h ** (1 - d.s), 0),
                          "p > 3 (s = 3a/2 > 1): D_h -> (m/K)^(3/2) zeta(s)/24, a constant the "
                          "first grains fix; the pulse stops spreading", key="D beyond p = 3")
@@ -315,6 +333,7 @@ def numeric_forms() -> dict[str, sp.Expr]:
     out = {k: sp.sympify(getattr(d, k)).replace(AIRY, lambda mu, x: at_zero[x]).subs(K, d.K)
            for k in names}
     out["quintic_size"] = d.quintic_size.subs(E_SYM, d.E_exact).subs(K, d.K)
+    out["top_size"] = d.top_size.subs(SIGMA, d.top_sigma).subs(K, d.K)
     out["delay"] = d.delay
     out["c_1"] = sp.sqrt(d.K / M.m)
     return out
@@ -327,5 +346,5 @@ def formulas() -> dict[str, str]:
     d = derivation()
     names = ("C", "beta", "phase", "D_exact", "D_large", "term", "u", "v", "A_max", "v_max",
              "shape_ratio", "X_A", "X_v", "C_A", "C_v", "epsilon", "tau_h", "front_offset",
-             "s_u")
+             "s_u", "top_sigma", "E_exact")
     return {k: to_latex(getattr(d, k)) for k in names}

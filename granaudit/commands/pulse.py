@@ -53,16 +53,19 @@ def run(args) -> int:
           f"C_A = {_fmt(doc['C_A'])}, C_v = {_fmt(doc['C_v'])}, shape ratio "
           f"{doc['shape_ratio']:.8g}" + ("" if doc["applies"] else
                                          " (p >= 3: D_h does not grow, no prefactor)"))
-    rows = [[k, _fmt(cf.get(k, doc["shape_ratio"])), _fmt(deep[k]), f"{rel[k]:+.3e}"]
-            for k in ("A_max", "v_max", "shape_ratio")]
+    cor, rc = doc["corrected"], doc["rel_diff_corrected"]
+    rows = [[k, _fmt(cf.get(k, doc["shape_ratio"])), _fmt(deep[k]), f"{rel[k]:+.3e}",
+             _fmt(cor[k]), f"{rc[k]:+.3e}"] for k in ("A_max", "v_max", "shape_ratio")]
     emit_table(f"finite-depth closed form against the deep propagator at h = {cf['h']:.3g} "
                f"(v_i = {doc['v_i']:g}, bound eps_h = {doc['bound']:.3g})",
-               ["observable", "closed form", "deep", "relative difference"], rows)
+               ["observable", "closed form", "deep", "rel. difference", "corrected",
+                "rel. difference"], rows)
     if "bessel_check" in doc:
         b = doc["bessel_check"]
         print(f"p = 1: v_max against the exact Bessel solution at h = {b['h']:.3g}: "
               f"{b['rel_diff']:+.3e} (eps_h {b['epsilon']:.3e})")
     for row in doc.get("trend", {}).get("rows", []):
         print(f"h = {row['h']:.0e}: eps_h {row['epsilon']:.3e}, rel "
-              + ", ".join(f"{k} {v:+.3e}" for k, v in row["rel_diff"].items()))
+              + ", ".join(f"{k} {v:+.3e}" for k, v in row["rel_diff"].items()) + "; corrected "
+              + ", ".join(f"{v:+.3e}" for v in row["rel_diff_corrected"].values()))
     return 0 if ok else 1

@@ -77,3 +77,32 @@ def test_beyond_p3_eps_has_a_finite_limit():
     assert float(e.subs(M.p, sp.Rational(3281, 1000))) > 1 > float(e.subs(M.p, sp.Rational(
         3280, 1000)))
     assert float(e.subs(M.p, 6)) == pytest.approx(3.0103, rel=1e-4)  # (24/zeta(5/4))^(2/3)
+
+
+def test_top_correction_is_zeta_of_a_minus_one():
+    """sigma = -(m/K) zeta(a - 1) for p > 1, 0 at p = 1.  Its derivation: the flux constant
+    zeta(a-1, 1/2)/(1-a) + c3, c3 = -sum_j [zeta(a, j) + (j - 1/2)^(1-a)/(1-a)]; the partial
+    sums to M are -[zeta(a-1) - zeta(a-1, M+1) + M zeta(a, M+1) + (zeta(a-1, 1/2) -
+    zeta(a-1, M+1/2))/(1-a)] (checked term by term), whose M-dependent part falls as M^-a."""
+    import mpmath as mp
+
+    sig = P.derivation().top_sigma
+    assert sig.subs(M.p, 1) == 0
+    assert float(sig.subs({M.p: 2, M.m: 1, P.K: 1})) == pytest.approx(
+        -float(mp.zeta(-0.5)), rel=1e-15)
+    with mp.workdps(30):
+        a = mp.mpf(1) / 2  # p = 2
+
+        def rest(n):
+            return (-mp.zeta(a - 1, n + 1) + n * mp.zeta(a, n + 1)
+                    - mp.zeta(a - 1, n + mp.mpf(1) / 2) / (1 - a))
+
+        def closed(n):
+            return -(mp.zeta(a - 1) + mp.zeta(a - 1, mp.mpf(1) / 2) / (1 - a) + rest(n))
+
+        direct = -mp.fsum(mp.zeta(a, j) + (j - mp.mpf(1) / 2) ** (1 - a) / (1 - a)
+                          for j in range(1, 201))
+        assert abs(direct - closed(200)) < 1e-20
+        # falls as M^-a = M^-1/2: 1.3e-3 at 1e3, 4.2e-4 at 1e4 (mpmath's Hurwitz zeta of
+        # order -1/2 at 30 digits gets slow for M beyond ~1e5)
+        assert abs(rest(10**4)) < 1e-3 and abs(rest(10**4)) < abs(rest(10**3)) / 3

@@ -6,7 +6,9 @@ dispersion's first-order change (theory's ``quintic correction``) is given besid
 is the whole leading correction.
 
 The closed form compared is its finite-depth form (D_h exact, the first grains' constant
-included); the power laws C_A v_i h^X_A, C_v v_i h^X_v are given beside it.  The derivation
+included); the power laws C_A v_i h^X_A, C_v v_i h^X_v are given beside it, and the form with
+its derived first-order corrections (``ClosedPulse.corrected``: the first grains' sigma omega^2
+and the quintic dispersion), whose remainder falls faster than eps_h.  The derivation
 states the form of the leading correction, relative ``kappa eps_h`` with eps_h = (omega_h/c_1)^2
 and kappa of order one, not its coefficient: ``trend`` measures kappa and the power q of
 |rel| ~ eps^q on several depths and says at which depth kappa eps_h reaches TARGET.  Per unit
@@ -75,6 +77,7 @@ def compare(p: float, h: float = H_DEFAULT, v_i: float = 1.0, closed: ClosedPuls
     deep = deep or deep_peaks(p, [h])[0]
     deep_scaled = {k: deep[k] * (v_i if k in ("A_max", "v_max") else 1.0) for k in deep}
     rel = _rel(at_h, deep_scaled)
+    corrected = cp.corrected(h, v_i)
     bound = BOUND * at_h["epsilon"]
     doc = {"p": p, "v_i": v_i, "X_A": cp.X_A, "X_v": cp.X_v, "C_A": cp.C_A, "C_v": cp.C_v,
            "shape_ratio": cp.shape_ratio, "applies": cp.applies,
@@ -85,15 +88,32 @@ def compare(p: float, h: float = H_DEFAULT, v_i: float = 1.0, closed: ClosedPuls
            "deep": {k: deep_scaled[k] for k in ("h", "A_max", "v_max", "shape_ratio",
                                                 "s_u_max", "s_v_max")},
            "rel_diff": rel, "bound": bound,
-           "quintic": cp.quintic(h),  # its derived part: true ~ closed x (1 + quintic)
+           # with the derived first-order corrections (the first grains' sigma omega^2, the
+           # quintic dispersion): what remains falls faster than eps_h
+           "corrected": {k: v for k, v in corrected.items() if k != "terms"},
+           "rel_diff_corrected": _rel(corrected, deep_scaled),
            # arrival times from the lattice's front, their difference in units of the width
            "arrival_diff": {k: (deep_scaled[k] - at_h[k]) / (3 * cp.dispersion(h)) ** (1 / 3)
                             for k in ("s_u_max", "s_v_max")},
            "within_bound": all(abs(x) <= bound for x in rel.values()),
-           "within_target": all(abs(x) <= TARGET for x in rel.values())}
+           "within_target": all(abs(x) <= TARGET for x in rel.values()),
+           "within_target_corrected": all(abs(x) <= TARGET for x in
+                                          doc_rel_corrected(corrected, deep_scaled))}
     if cp.applies:
         doc["power_law"] = cp.power_law(h, v_i)
     return doc
+
+
+def doc_rel_corrected(corrected: dict, deep: dict) -> list[float]:
+    return list(_rel(corrected, deep).values())
+
+
+def _power(rows: list[dict], key: str, k: str) -> float | None:
+    """q in |rel| ~ eps^q from the two deepest rows (None at a sign change)."""
+    a, b = rows[-2], rows[-1]
+    if a[key][k] * b[key][k] <= 0:
+        return None
+    return math.log(abs(b[key][k] / a[key][k])) / math.log(b["epsilon"] / a["epsilon"])
 
 
 def trend(p: float, depths=TREND) -> dict:
@@ -104,27 +124,25 @@ def trend(p: float, depths=TREND) -> dict:
     for deep in deep_peaks(p, depths):
         at_h = cp.peaks(deep["h"])
         rows.append({"h": deep["h"], "epsilon": at_h["epsilon"], "rel_diff": _rel(at_h, deep),
-                     "quintic": cp.quintic(deep["h"])})
-    out = {"p": p, "rows": rows, "kappa": {}, "q": {}, "h_target": {}}
+                     "rel_diff_corrected": _rel(cp.corrected(deep["h"]), deep)})
+    out = {"p": p, "rows": rows, "kappa": {}, "q": {}, "h_target": {}, "corrected": {}}
     for k in KEYS:
-        kap = [r["rel_diff"][k] / r["epsilon"] for r in rows]
-        out["kappa"][k] = kap[-1]
-        a, b = rows[-2], rows[-1]
-        if a["rel_diff"][k] * b["rel_diff"][k] > 0:
-            out["q"][k] = (math.log(abs(b["rel_diff"][k] / a["rel_diff"][k]))
-                           / math.log(b["epsilon"] / a["epsilon"]))
-        else:
-            out["q"][k] = None  # a sign change: no single power
-        out["h_target"][k] = target_depth(cp, abs(kap[-1]))
+        out["kappa"][k] = rows[-1]["rel_diff"][k] / rows[-1]["epsilon"]
+        out["q"][k] = _power(rows, "rel_diff", k)
+        out["h_target"][k] = target_depth(cp, abs(out["kappa"][k]))
+        q = _power(rows, "rel_diff_corrected", k)
+        kap = rows[-1]["rel_diff_corrected"][k] / rows[-1]["epsilon"] ** q if q else None
+        out["corrected"][k] = {"q": q, "kappa": kap,
+                               "h_target": target_depth(cp, abs(kap), q) if q else None}
     return out
 
 
-def target_depth(cp: ClosedPulse, kappa: float) -> float | None:
-    """The depth where kappa eps_h = TARGET: eps = (c_1^3 D_h)^(-2/3) and 24 c_1^3 D_h =
+def target_depth(cp: ClosedPulse, kappa: float, q: float = 1.0) -> float | None:
+    """The depth where kappa eps_h^q = TARGET: eps = (c_1^3 D_h)^(-2/3) and 24 c_1^3 D_h =
     h^g/g + zeta(1 - g) (theory's large-h D_h); None where eps does not fall (p >= 3)."""
-    if not cp.applies:
+    if not cp.applies or not q > 0:
         return None
-    eps = TARGET / kappa
+    eps = (TARGET / kappa) ** (1 / q)
     if eps >= 1:
         return H_MIN
     hg = cp.g * (24 * eps ** -1.5 - float(mp.zeta(1 - cp.g)))

@@ -88,3 +88,16 @@ def test_within_the_issues_1e3_at_1e12(p):
     ``trend``'s h_target says where it would be)."""
     doc = pulse.compare(p, 1e12)
     assert doc["within_target"], doc["rel_diff"]
+
+
+@pytest.mark.parametrize("p", [1.5, 2.0, 2.5])
+def test_derived_corrections_leave_less_and_it_falls_faster_than_eps(p):
+    """The first grains' sigma omega^2 (sigma = -(m/K) zeta(a - 1)) and the quintic term: the
+    remainder is several times smaller than the leading form's difference (seen: 8-16x at
+    1e8) and falls faster than eps_h (seen q = 1.1-1.2), i.e. the coefficient is the leading
+    one and not a fit."""
+    tr = pulse.trend(p, (1e6, 1e8))
+    last = tr["rows"][-1]
+    for k in ("A_max", "v_max"):
+        assert abs(last["rel_diff_corrected"][k]) < abs(last["rel_diff"][k]) / 5, (p, k)
+        assert tr["corrected"][k]["q"] > 1.05, (p, k, tr["corrected"][k])
