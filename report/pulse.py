@@ -53,6 +53,7 @@ def table_rows(pulse: dict) -> list[dict]:
                     "X_v": r["X_v"], "shape_ratio": r["shape_ratio"],
                     "rel": [{"h": row["h"], "epsilon": row["epsilon"], **row["rel_diff"]}
                             for row in tr["rows"]],
+                    "corrected": tr["rows"][-1].get("rel_diff_corrected"),
                     "kappa": tr["kappa"], "q": tr["q"], "h_target": tr["h_target"]})
     return out
 

@@ -17,7 +17,8 @@ def curve(h, bump):
 
 def trend(scale):
     rows = [{"h": h, "epsilon": e, "rel_diff": {"A_max": scale * e, "v_max": 2 * scale * e,
-                                                "shape_ratio": scale * e / 3}}
+                                                "shape_ratio": scale * e / 3},
+             "rel_diff_corrected": {"A_max": -e * e, "v_max": e * e, "shape_ratio": 0.0}}
             for h, e in ((1e8, 1e-2), (1e12, 1e-3))]
     return {"rows": rows, "kappa": {"A_max": scale, "v_max": 2 * scale, "shape_ratio": scale / 3},
             "q": dict.fromkeys(("A_max", "v_max", "shape_ratio"), 1.0),
@@ -47,6 +48,7 @@ def test_table_rows_and_csv_come_from_the_bundle(tmp_path, pulse):
     rows = P.table_rows(pulse)
     assert [r["p"] for r in rows] == [1.0, 1.5]
     assert rows[1]["kappa"]["v_max"] == pytest.approx(0.15)
+    assert rows[0]["corrected"] == {"A_max": -1e-6, "v_max": 1e-6, "shape_ratio": 0.0}
     assert rows[0]["rel"][-1] == {"h": 1e12, "epsilon": 1e-3, "A_max": 5e-5, "v_max": 1e-4,
                                   "shape_ratio": pytest.approx(5e-5 / 3)}
     (path,) = P.write_tables(SimpleNamespace(pulse=pulse), tmp_path)
