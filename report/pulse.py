@@ -51,9 +51,9 @@ def table_rows(pulse: dict) -> list[dict]:
         tr = r["trend"]
         out.append({"p": r["p"], "C_A": r["C_A"], "C_v": r["C_v"], "X_A": r["X_A"],
                     "X_v": r["X_v"], "shape_ratio": r["shape_ratio"],
-                    "rel": [{"h": row["h"], "epsilon": row["epsilon"], **row["rel_diff"]}
+                    "rel": [{"h": row["h"], "epsilon": row["epsilon"], **row["rel_diff"],
+                             "corrected": row.get("rel_diff_corrected")}
                             for row in tr["rows"]],
-                    "corrected": tr["rows"][-1].get("rel_diff_corrected"),
                     "kappa": tr["kappa"], "q": tr["q"], "h_target": tr["h_target"]})
     return out
 
@@ -63,9 +63,12 @@ def write_tables(bundle, folder: pathlib.Path) -> list[str]:
     pulse = getattr(bundle, "pulse", None)
     if not pulse:
         return []
+    keys = ("A_max", "v_max", "shape_ratio")
     rows = [[r["p"], r["C_A"], r["C_v"], r["X_A"], r["X_v"], r["shape_ratio"], d["h"],
-             d["epsilon"], d["A_max"], d["v_max"], d["shape_ratio"]]
+             d["epsilon"], *(d[k] for k in keys),
+             *((d["corrected"] or {}).get(k) for k in keys)]
             for r in table_rows(pulse) for d in r["rel"]]
     return [F.write_csv(folder, "pulse_prefactors",
                         ["p", "C_A", "C_v", "X_A", "X_v", "shape_ratio", "h", "eps_h",
-                         "rel_A_max", "rel_v_max", "rel_shape_ratio"], rows)]
+                         "rel_A_max", "rel_v_max", "rel_shape_ratio", "rel_corrected_A_max",
+                         "rel_corrected_v_max", "rel_corrected_shape_ratio"], rows)]

@@ -48,9 +48,10 @@ def test_table_rows_and_csv_come_from_the_bundle(tmp_path, pulse):
     rows = P.table_rows(pulse)
     assert [r["p"] for r in rows] == [1.0, 1.5]
     assert rows[1]["kappa"]["v_max"] == pytest.approx(0.15)
-    assert rows[0]["corrected"] == {"A_max": -1e-6, "v_max": 1e-6, "shape_ratio": 0.0}
-    assert rows[0]["rel"][-1] == {"h": 1e12, "epsilon": 1e-3, "A_max": 5e-5, "v_max": 1e-4,
-                                  "shape_ratio": pytest.approx(5e-5 / 3)}
+    assert rows[0]["rel"][-1]["corrected"] == {"A_max": -1e-6, "v_max": 1e-6, "shape_ratio": 0.0}
+    assert {k: v for k, v in rows[0]["rel"][-1].items() if k != "corrected"} == {
+        "h": 1e12, "epsilon": 1e-3, "A_max": 5e-5, "v_max": 1e-4,
+        "shape_ratio": pytest.approx(5e-5 / 3)}
     (path,) = P.write_tables(SimpleNamespace(pulse=pulse), tmp_path)
     table = list(csv.DictReader((tmp_path / path).read_text().splitlines()))
     assert len(table) == 4 and table[0]["C_A"] == "0.05"
