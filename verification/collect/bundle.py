@@ -24,6 +24,9 @@ from store.cache import Cache, json_safe
 from theory.request import NumericRequest, asymptotic_request
 from theory.simulation import IMPULSE_SCAN
 from verification.collect.provenance import provenance
+from verification.collect.pulse_data import FULL as PULSE_FULL
+from verification.collect.pulse_data import QUICK as PULSE_QUICK
+from verification.collect.pulse_data import pulse_job
 from verification.collect.report_jobs import (
     THEORY_CURVE_POINTS,
     definitions,
@@ -58,7 +61,8 @@ QUICK = dict(grid={0.1: (1.0, 1.5, 2.0, 3.0), 1e-3: (1.0, 1.5, 2.0, 3.0)}, N=500
 SPECTRUM_P = (1.0, 1.5, 3.0, 6.0)
 FRONT_P = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)  # the front-speed test: a run each, < 1 s
 QUICK_FRONT_P = (1.5, 3.0)
-WINDOW_N, QUICK_WINDOW_N = 100_000, 6000  # the window against the full chain: ~100 s, ~1 s
+WINDOW_N, QUICK_WINDOW_N = 20_000, 6000  # the window against the full chain: ~15 s, ~1 s
+# (at N = 1e5 the full chain alone takes 200-320 s of one core: README gives that check's numbers)
 # the depth studies: the deep propagator to h = 1e12 in the full report (verification/measure/
 # deep.py, ~4 s a p), to QUICK_H_MAX in a quick one (about 1 s a p)
 QUICK_H_MAX = 1e5
@@ -98,6 +102,7 @@ class Bundle:
     depth: dict | None = None  # the depth study's asymptotic verdicts, where it was run
     front: dict = field(default_factory=dict)  # the phase-velocity law from the front's speed
     window: dict = field(default_factory=dict)  # the moving window against the full chain
+    pulse: dict | None = None  # the leading pulse in closed form (verification/collect/pulse_data)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -222,6 +227,8 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
             "hankel": (hankel_job, (hp, hx), dict(p=hp, x=hx)),
             # keyed by the LAMMPS found: installing LAMMPS later is not hidden by the cache
             "lammps": (lammps_job, (), dict(lmp=engine_key())),
+            "pulse": (pulse_job, tuple((PULSE_QUICK if quick else PULSE_FULL).values()),
+                      PULSE_QUICK if quick else PULSE_FULL),
         }
         later = {name: background(lambda n=name, f=fn, a=args, k=key: stages.run(
             n, lambda: pool.submit(f, *a).result(), **k)) for name, (fn, args, key) in jobs.items()}
@@ -266,4 +273,4 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
                   spectrum=done["spectrum"], hankel=done["hankel"], precision=precision,
                   provenance=provenance(settings) | {"lammps": done["lammps"]},
                   timings=stages.timings, depth=depth, front=done["front"],
-                  window=window)
+                  window=window, pulse=done["pulse"])
