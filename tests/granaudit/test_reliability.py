@@ -99,9 +99,9 @@ def test_too_big_a_scene_is_refused_with_its_estimate(capsys):
     assert "estimated" in capsys.readouterr().err
 
 
-def sweep_cmd(cache, *extra, grid="1:2:6"):
+def sweep_cmd(cache, *extra, grid="1:2:6", N=600):
     return [sys.executable, "-m", "granaudit", "sweep", "--p", grid, "--vi", "0.1",
-            "--N", "600", "--cache-dir", str(cache), "--json", *extra]
+            "--N", str(N), "--cache-dir", str(cache), "--json", *extra]
 
 
 def entries(cache):
@@ -111,8 +111,10 @@ def entries(cache):
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_path, sig):
-    grid = "1:3:16"  # long enough that the signal lands mid-sweep
-    proc = subprocess.Popen(sweep_cmd(tmp_path, "--workers", "2", grid=grid),
+    # long enough that the signal lands mid-sweep: at N = 600 the whole grid took 1-2 s once
+    # one BLAS thread per process made it faster, and the test skipped; N = 3000: ~8 s
+    grid, N = "1:3:16", 3000
+    proc = subprocess.Popen(sweep_cmd(tmp_path, "--workers", "2", grid=grid, N=N),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True)
     deadline = time.monotonic() + 120
@@ -131,7 +133,8 @@ def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_p
     assert not [p for p in tmp_path.iterdir() if p.suffix == ".tmp"]
     assert all(Cache.intact(path) for path in done)  # every entry left is whole
     stamps = {p: p.stat().st_mtime_ns for p in done}
-    rerun = subprocess.run(sweep_cmd(tmp_path, grid=grid), capture_output=True, timeout=300)
+    rerun = subprocess.run(sweep_cmd(tmp_path, grid=grid, N=N), capture_output=True,
+                           timeout=300)
     assert rerun.returncode == 0
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())  # reused, not redone
     assert len(entries(tmp_path)) == 16
