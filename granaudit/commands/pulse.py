@@ -5,6 +5,7 @@ shape ratio, relative differences and the derivation's bound on them (exit 1 bey
 from __future__ import annotations
 
 from granaudit.output import emit_json, emit_table
+from granaudit.progress import ProgressBar
 
 
 def add_arguments(parser) -> None:
@@ -17,24 +18,40 @@ def add_arguments(parser) -> None:
                         help="also the differences at 1e8, 1e10, 1e12 and kappa = rel/eps_h")
 
 
-def compute(args) -> dict:
+def checked_depth(args) -> float:
+    """The comparison's depth, once p, v_i and h are known good (bad input: ValueError)."""
     from numerics.closed_pulse import check_p
     from numerics.propagator import check_input
-    from theory.pulse_shape import formulas
     from verification.measure import pulse
 
     h = pulse.H_DEFAULT if args.h is None else args.h
     check_p(args.p)
     check_input(args.p, args.vi)
     pulse.check_depth(h)
+    return h
+
+
+def compute(args, tick=None) -> dict:
+    """The document; ``tick(done, total)`` after each of its parts (15-25 s in all)."""
+    from theory.pulse_shape import formulas
+    from verification.measure import pulse
+
+    h = checked_depth(args)
+    total = 2 + (args.p == 1) + bool(args.trend)
+    tick = tick or (lambda done, total: None)
+    tick(0, total)
     doc = pulse.compare(args.p, h, args.vi)
+    tick(1, total)
     doc["formulas"] = formulas()
+    tick(2, total)
     doc["units"] = ("program units of the scene (m = g = 1, b = 5657); C_A, C_v per unit "
                     "impulse, A_max and v_max at v_i, linear limit")
     if args.p == 1:  # the check: the Airy limit of the exact Bessel solution
         doc["bessel_check"] = pulse.bessel_check(h)
+        tick(3, total)
     if args.trend:
         doc["trend"] = pulse.trend(args.p)
+        tick(total, total)
     return doc
 
 
@@ -43,7 +60,9 @@ def _fmt(x) -> str:
 
 
 def run(args) -> int:
-    doc = compute(args)
+    checked_depth(args)  # bad input: one line, before the progress bar
+    with ProgressBar() as bar:
+        doc = compute(args, bar.stage("closed form against the deep propagator"))
     ok = doc["within_bound"] or not doc["applies"]
     if args.json:
         emit_json(doc)
