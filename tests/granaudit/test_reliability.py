@@ -112,8 +112,11 @@ def entries(cache):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_path, sig):
     # long enough that the signal lands mid-sweep: at N = 600 the whole grid took 1-2 s once
-    # one BLAS thread per process made it faster, and the test skipped; N = 3000: ~8 s
-    grid, N = "1:3:16", 3000
+    # one BLAS thread per process made it faster, and the test skipped; N = 3000 and 40 points
+    # leave seconds of work after the first point (a fresh clone's workers compile first and
+    # then finish 16 points in a burst: it skipped once there)
+    count, N = 40, 3000
+    grid = f"1:3:{count}"
     proc = subprocess.Popen(sweep_cmd(tmp_path, "--workers", "2", grid=grid, N=N),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True)
@@ -137,7 +140,7 @@ def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_p
                            timeout=300)
     assert rerun.returncode == 0
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())  # reused, not redone
-    assert len(entries(tmp_path)) == 16
+    assert len(entries(tmp_path)) == count
 
 
 def strip_timings(doc):
