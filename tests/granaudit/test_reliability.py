@@ -111,15 +111,15 @@ def entries(cache):
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_interrupted_sweep_leaves_a_consistent_cache_and_a_rerun_reuses_it(tmp_path, sig):
-    # long enough that the signal lands mid-sweep: at N = 600 the whole grid took 1-2 s once
-    # one BLAS thread per process made it faster, and the test skipped; N = 3000 and 40 points
-    # leave seconds of work after the first point (a fresh clone's workers compile first and
-    # then finish 16 points in a burst: it skipped once there)
-    count, N = 40, 3000
+    # long enough that the signal lands mid-sweep (16 points at N = 3000: ~8 s)
+    count, N = 16, 3000
     grid = f"1:3:{count}"
+    # SIGINT as a terminal gives it: a shell that starts the tests in the background hands
+    # them SIGINT ignored, which the sweep would inherit and finish through (the test skipped)
     proc = subprocess.Popen(sweep_cmd(tmp_path, "--workers", "2", grid=grid, N=N),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            start_new_session=True)
+                            start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while not entries(tmp_path) and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.2)
