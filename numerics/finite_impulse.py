@@ -187,7 +187,7 @@ def ladder(p: float, v_i: float, depths, h0s=(512, 1024, 2048)) -> Ladder:
                          f"depths from {depths[0]}")
     start = time.perf_counter()
     prop = Propagator.of(p, h0=None, h_max=float(depths[-1]))
-    linear = [leading_peaks(prop.pulse(h)) for h in depths]
+    linear = [leading_peaks(pulse) for pulse in decade_pulses(prop, depths)]
     marks, nonlin = {k: [] for k in PEAKS}, []
     for h0 in h0s:
         rec = top_record(p, v_i, h0)

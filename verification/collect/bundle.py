@@ -252,7 +252,7 @@ def _collect(stages: Stages, grid: dict, settings: dict, quick: bool, workers,
         done = {name: join() for name, join in later.items()}
         precision = precision()
         # after the precision study (its wall times need a quiet machine): the depth study,
-        # and beside it the window against the full chain (~100 s at N = 1e5)
+        # and beside it the window against the full chain (WINDOW_N)
         window = background(lambda: stages.run(
             "window", lambda: pool.submit(window_job, wn).result(), N=wn))
         tick = lambda d, t: stages.tick("depth", d, t)  # noqa: E731

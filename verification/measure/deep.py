@@ -166,7 +166,9 @@ def mark_form(h, mark) -> dict:
     and over the upper and lower halves of that range (a drifting w: not yet a power)."""
     h, mark = np.asarray(h, dtype=float), np.asarray(mark, dtype=float)
     sel = h >= MARK_FROM
-    if not sel.any() or not (np.all(mark[sel] > 0) or np.all(mark[sel] < 0)):
+    if not sel.any():
+        return {"reason": f"no grain below h = {MARK_FROM:g}"}
+    if not (np.all(mark[sel] > 0) or np.all(mark[sel] < 0)):
         return {"reason": "changes sign"}
     hs, ms = h[sel], np.abs(mark[sel])
     mid = math.sqrt(hs[0] * hs[-1])
@@ -181,25 +183,32 @@ def mark_form(h, mark) -> dict:
             "h_range": [float(hs[0]), float(hs[-1])], "points": whole.points}
 
 
+MIN_GRAIN = 10  # grains compared from here down (the top's first grains are not a pulse)
+
+
+def _grains(measured: dict, name: str, run: str = "base") -> tuple[np.ndarray, np.ndarray]:
+    """(grains >= MIN_GRAIN, the observable there) of one run of a time-domain study."""
+    h, x = measured["obs"][run].series(name, "first")
+    h, x = np.asarray(h), np.asarray(x)
+    keep = h >= MIN_GRAIN
+    return h[keep].astype(np.int64), x[keep]
+
+
 def _validated_series(measured: dict, order: int) -> dict:
-    """{observable: (grains >= 10, x at dt, x extrapolated to dt -> 0)} of a time-domain study."""
+    """{observable: (grains, x at dt, x extrapolated to dt -> 0)} of a time-domain study."""
     series = {}
     for name in VALIDATED:
-        h, x = measured["obs"]["base"].series(name, "first")
-        h_half, x_half = measured["obs"]["dt"].series(name, "first")
+        h, x = _grains(measured, name)
+        h_half, x_half = _grains(measured, name, "dt")
         if list(h) != list(h_half):
             raise ValueError(f"{name}: the dt and dt/2 runs read different grains")
-        keep = np.asarray(h) >= 10
-        x, x_half = np.asarray(x)[keep], np.asarray(x_half)[keep]
-        x0 = x_half + (x_half - x) / (2**order - 1)
-        series[name] = np.asarray(h)[keep].astype(np.int64), x, x0
+        series[name] = h, x, x_half + (x_half - x) / (2**order - 1)
     return series
 
 
 def validation_grains(measured: dict) -> np.ndarray:
     """The grains ``validation`` reads the deep propagator at (for ``linear_peaks``)."""
-    series = _validated_series(measured, 1)
-    return np.unique(np.concatenate([h for h, _, _ in series.values()]))
+    return np.unique(np.concatenate([_grains(measured, name)[0] for name in VALIDATED]))
 
 
 def validation(p: float, v_i: float, measured: dict, linear=None) -> dict:

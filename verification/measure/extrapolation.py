@@ -71,22 +71,25 @@ class CorrectionFit:
         return asdict(self)
 
 
-def _linear(h, k, ws):
-    """Least squares of k = X_inf + sum_j C_j h^(-w_j): (coef, ssr, cov)."""
+def _fit(h, k, ws):
+    """(A, coef, ssr) of the least squares k = X_inf + sum_j C_j h^(-w_j)."""
     A = np.column_stack([np.ones_like(h)] + [h ** (-w) for w in ws])
-    coef, *_ = np.linalg.lstsq(A, k, rcond=None)
+    coef = np.linalg.lstsq(A, k, rcond=None)[0]
     r = k - A @ coef
-    ssr = float(r @ r)
+    return A, coef, float(r @ r)
+
+
+def _linear(h, k, ws):
+    """``_fit`` with the coefficients' covariance: (coef, ssr, cov)."""
+    A, coef, ssr = _fit(h, k, ws)
     dof = max(len(k) - A.shape[1] - len(ws), 1)
     cov = max(ssr / dof, 1e-300) * np.linalg.pinv(A.T @ A)
     return coef, ssr, cov
 
 
 def _ssr(h, k, ws) -> float:
-    """The residual sum of squares of ``_linear`` alone (the searches' objective)."""
-    A = np.column_stack([np.ones_like(h)] + [h ** (-w) for w in ws])
-    r = k - A @ np.linalg.lstsq(A, k, rcond=None)[0]
-    return float(r @ r)
+    """The residual sum of squares alone (the searches' objective: no covariance per trial)."""
+    return _fit(h, k, ws)[2]
 
 
 def w_min(h) -> float:

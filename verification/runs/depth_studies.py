@@ -64,9 +64,7 @@ VALIDATION_JOB = "depth-validation"
 def validation_job(p: float, v_i: float, N: int, progress=None) -> dict:
     """The deep study's check against the time-domain chain of N grains at v_i (the time
     domain's runs and the propagator at its grains: verification/measure/deep.validation)."""
-    from verification.measure.depth import observe
-
-    return json_safe(deep.validation(p, v_i, observe(p, v_i, N, progress=progress)))
+    return validations_job(p, (v_i,), N, progress)["checks"][0]
 
 
 def cached_validation(p: float, v_i: float, N: int, cache=None, progress=None) -> dict:
@@ -92,12 +90,12 @@ def cached_ladder(p: float, v_i: float, depths: tuple, h0s: tuple, cache=None) -
                    v_i=float(v_i), depths=[int(h) for h in depths], h0s=[int(h) for h in h0s])
 
 
-def validations_job(p: float, v_is: tuple, N: int) -> dict:
+def validations_job(p: float, v_is: tuple, N: int, progress=None) -> dict:
     """``validation`` at every v_i of ``v_is`` on chains of N grains, the deep propagator run
     once for the grains they share: {"checks": [document per v_i]}."""
     from verification.measure.depth import observe
 
-    measured = [observe(p, v, N) for v in v_is]
+    measured = [observe(p, v, N, progress=progress) for v in v_is]
     grains = np.unique(np.concatenate([deep.validation_grains(m) for m in measured]))
     linear = grains, deep.linear_peaks(p, grains)
     return {"checks": [json_safe(deep.validation(p, v, m, linear))
