@@ -15,8 +15,6 @@ import math
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 
-import mpmath as mp
-
 from numerics.fractional_airy import airy_mu, last_zero
 from numerics.scene import Scene
 from theory.bridge import to_numbers
@@ -159,8 +157,3 @@ def check_p(p) -> None:
         raise ValueError(f"p must be a finite number, got {p!r}")
     if p < P_MIN:
         raise ValueError(f"p must be >= {P_MIN:g} for the closed form, got p = {p:g}")
-
-
-def mp_digits() -> int:
-    """The working digits of mpmath outside the sums (informational)."""
-    return mp.mp.dps

@@ -23,7 +23,8 @@ import mpmath as mp
 
 from numerics.bessel_uniform import besselj_uniform
 from numerics.closed_pulse import ClosedPulse, check_p
-from numerics.propagator import H_MAX, Propagator, TransformFailure, check_input
+from numerics.deep_study import decade_pulses
+from numerics.propagator import H_MAX, Propagator, check_input
 from numerics.pulse_peaks import leading_peaks
 
 H_DEFAULT = 1e12  # the issue's depth
@@ -44,16 +45,13 @@ def check_depth(h) -> None:
 
 
 def deep_peaks(p: float, depths) -> list[dict]:
-    """The deep propagator's leading peaks at ``depths`` (one group; a depth whose transform
-    fails in the group is read alone, on its own Bromwich line)."""
+    """The deep propagator's leading peaks at ``depths``, one node set per decade of depths
+    (numerics/deep_study.decade_pulses, as every depth study reads them)."""
     depths = sorted(int(h) for h in depths)
     prop = Propagator.of(p, v_i=1.0, h0=None, h_max=float(depths[-1]))
-    group, out = prop.group(depths), []
-    for i, h in enumerate(depths):
-        try:
-            pk = leading_peaks(group.pulse(i))
-        except TransformFailure:
-            pk = leading_peaks(prop.pulse(h))
+    out = []
+    for pulse in decade_pulses(prop, depths):
+        h, pk = pulse.h, leading_peaks(pulse)
         out.append({"h": float(h), "A_max": pk.A_max, "v_max": pk.v_max,
                     "s_u_max": pk.s_u_max, "s_v_max": pk.s_v_max,
                     "shape_ratio": pk.A_max / (pk.v_max * (pk.s_u_max - pk.s_v_max)),
